@@ -21,6 +21,7 @@ from ..walls.find_wall_planes import find_wall_planes
 from ..walls.measure_walls import measure_walls
 from ..walls.pair_faces import pair_faces
 from ..walls.regularise_walls import regularise_walls
+from ..walls.trace_regions import trace_regions
 
 log = logging.getLogger(__name__)
 
@@ -93,7 +94,8 @@ def _storey_walls(points, storey, settings, stages, first_id):
                        ceiling=storey.ceiling, settings=ws, count=lambda f: len(f.faces))
     kept = stages.run("drop_furniture", name, len(faces.faces), drop_furniture, faces.faces, floor=storey.floor,
                       floor_seen=clean.floor_seen, free=clean.ceiling_seen, settings=ws)
-    lines = stages.run("pair_faces", name, len(kept), pair_faces, kept, clean.free, clean.interior,
+    route = trace_regions if ws.route == "regions" else pair_faces
+    lines = stages.run(route.__name__, name, len(kept), route, kept, clean.free, clean.interior,
                        columns=clean.columns, ceiling_seen=clean.ceiling_seen, settings=ws)
     lines = stages.run("regularise_walls", name, len(lines), regularise_walls, lines, interior=clean.interior,
                        settings=ws)

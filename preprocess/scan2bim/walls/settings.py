@@ -99,7 +99,12 @@ class WallSettings:
                                      "parallel full-height face is furniture.", low=0.0, high=5.0)
     min_floor_share: float = setting(0.3, "... and the floor was seen on both sides of it along at least this "
                                      "share of its length.", low=0.0, high=1.0)
-    # pair_faces
+    # pair_faces or trace_regions
+    route: str = setting("pairing", "How faces become walls: \"pairing\" pairs the two opposite faces of each "
+                         "wall (pair_faces); \"regions\" is the paper's route (trace_regions): face lines extended "
+                         "and intersected into regions, walls = building minus rooms, centre-lines and widths from "
+                         "the wall strips. The README gives both routes' figures on the simulated presets.",
+                         choices=("pairing", "regions"))
     min_thickness: float = setting(0.04, "Thinnest wall (m): two opposite faces closer than this are not "
                                    "paired.", low=0.005, high=1.0)
     max_thickness: float = setting(0.6, "Thickest wall (m): two opposite faces farther apart are not paired.",
