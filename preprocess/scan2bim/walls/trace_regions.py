@@ -10,15 +10,20 @@ strip of the wall region: the axis midway between the strip's long sides, the
 width the mean of the sampled distances across it ("extract central line from
 buffer").
 
-Here the lines are the faces' plan lines, each extended by ``junction_snap``
-past its ends and capped across at its ends (so that a wall's strip closes at
-a free end or a door jamb); :func:`shapely.polygonize` makes the regions. A
-region is a room where floor or ceiling points were seen in it; a wall strip
-where it is a wall's thickness across, backed by a face on both long sides,
-with no ceiling seen inside it. Where a room meets no wall strip, its edge is
-a wall seen from one side only: on the building's exterior boundary an
-exterior wall (as deep as its reveals show, or ``exterior_thickness``), inside
-an interior wall of ``interior_thickness`` (both marked assumed). The result is
+Here the lines are the faces' plan lines, each extended by half ``merge_gap``
+past its ends (closing doorways) and capped across at its ends (so that a
+wall's strip closes at a free end or a door jamb), plus the outline of the
+storey's footprint a cell out (closing what no face closes, such as an
+entrance); :func:`shapely.polygonize` makes the regions. A region is a wall
+strip where it is a wall's thickness across between two face lines, backed by
+a face on at least one side (on both unless the faces are full height), with
+no ceiling seen inside it; a room where floor or ceiling points were seen in
+it (gaps up to ``footprint_closing`` closed, for sparse far rooms). A face has
+its wall on one side: of two strips either side of one face line the thinner
+is kept. Where a room meets no wall strip along a face, the face is a wall
+seen from one side only: on the building's exterior boundary an exterior wall
+(as deep as its reveals show, or ``exterior_thickness``), inside an interior
+wall of ``interior_thickness`` (both marked assumed). The result is
 the same :class:`~scan2bim.walls.wall_line.WallLine` list as
 :func:`~scan2bim.walls.pair_faces.pair_faces` gives, for
 :func:`~scan2bim.walls.regularise_walls.regularise_walls`.
@@ -30,8 +35,8 @@ import shapely
 from scipy import ndimage
 from shapely.geometry import LineString, Polygon
 
-from .plan_raster import Raster
 from .pair_faces import reveal_depth, snap_door_leaves
+from .plan_raster import Raster
 from .settings import WallSettings
 from .wall_line import WallLine
 
@@ -187,8 +192,10 @@ def _strip_wall(poly, faces, angles, s):
     sides = [[f for f in faces if f.direction == k and abs(f.offset - (centre + side * width / 2)) <= s.face_band]
              for side in (-1.0, 1.0)]
     cover = [_covered(side, t0, t1) for side in sides]
-    if min(cover) < s.coverage_step:
+    if not (sides[0] and sides[1]) or max(cover) < s.coverage_step:
         return None
+    if min(cover) < s.coverage_step and any(f.top_share < s.min_top_coverage for f in sides[0] + sides[1]):
+        return None     # seen on one side only: it runs on between the lines of a wall's full-height faces
     backing = sides[0] + sides[1]
     return WallLine(k, float(angle), centre, t0, t1, width, exterior=False, width_assumed=False,
                     top=max(f.top for f in backing), support=max(cover), faces=len(backing))
@@ -229,6 +236,25 @@ def _one_sided_walls(faces, room_cells, strips, outline, free, columns, s):
                             width_assumed=assumed, top=f.top, support=float(piece.length), faces=1,
                             body=int(body)))
     return out
+
+
+def _one_wall_behind_each_face(strips, walls, s):
+    """The strips less those sharing a long side with a thinner strip beside them.
+
+    A face has its wall behind it, on one side only: two strips on either side
+    of one face line are a wall and the gap between it and a face in front
+    of it (a shelf seen through sparse ceiling points); the thinner is the wall.
+    """
+    drop = set()
+    for i, a in enumerate(walls):
+        for j, b in enumerate(walls):
+            if a.direction != b.direction or b.width <= a.width or min(a.t1, b.t1) <= max(a.t0, b.t0):
+                continue
+            gap = abs(a.offset - b.offset) - 0.5 * (a.width + b.width)
+            if abs(gap) <= s.face_band:
+                drop.add(j)
+    keep = [k for k in range(len(walls)) if k not in drop]
+    return [strips[k] for k in keep], [walls[k] for k in keep]
 
 
 def classify_regions(faces, free, interior, *, ceiling_seen=None, settings=WallSettings()):
@@ -275,8 +301,8 @@ def trace_regions(faces, free, interior, *, columns=None, ceiling_seen=None, set
     free : Raster
         Free space: where floor or ceiling points were seen inside (rooms).
     interior : Raster
-        The building's inside (under the seen ceiling); kept for the same call
-        as :func:`~scan2bim.walls.pair_faces.pair_faces`.
+        The building's inside (under the seen ceiling): its outline closes
+        the regions the faces leave open.
     columns : Columns, optional
         The storey's columns: the reveals behind an exterior wall's inside
         face show how deep it is where its outside was not scanned.
@@ -284,7 +310,7 @@ def trace_regions(faces, free, interior, *, columns=None, ceiling_seen=None, set
         Where the ceiling was seen: never inside a wall, even at a door
         (``free`` is used when not given).
     settings : WallSettings
-        ``junction_snap`` (how far lines are extended), ``max_thickness``
+        ``merge_gap`` (lines are extended by half of it), ``max_thickness``
         (cap length, thickest strip), ``min_thickness``, ``max_free_share``,
         ``face_band``, ``coverage_step``, ``free_probe`` and the assumed
         thicknesses.
@@ -327,6 +353,7 @@ def trace_regions(faces, free, interior, *, columns=None, ceiling_seen=None, set
     # the paper's region Boolean difference: the wall region is the building less its rooms
     wall_region = shapely.union_all([Polygon(p.exterior) for p in shapely.get_parts(building)]).difference(rooms) \
         if not building.is_empty else Polygon()
+    strips, walls = _one_wall_behind_each_face(strips, walls, s)
     strip_union = shapely.union_all(strips) if strips else Polygon()
     near_outline = outline.buffer(s.face_band)
     out = []
