@@ -68,7 +68,7 @@ def run(args):
     settings = load_settings(args.config, overrides=_overrides(args))
     levels = parse_levels(args.levels) if args.levels else None
     progress = sys.stderr.isatty() and not getattr(args, "quiet", False)
-    command = "scan2bim run " + " ".join(shlex.quote(a) for a in sys.argv[2:]) if len(sys.argv) > 2 else None
+    command = "scan2bim " + " ".join(shlex.quote(a) for a in sys.argv[1:]) if len(sys.argv) > 1 else None
     start = time.perf_counter()
     result = run_pipeline(args.clouds, settings=settings, levels=levels, progress=progress, command=command)
     with atomic_output_dir(args.output) as tmp:

@@ -119,6 +119,8 @@ def manifest_document(manifest, *, with_rooms=False):
         doc["created"] = manifest.created
     if manifest.crs:
         doc["crs"] = manifest.crs
+    if manifest.rotation is not None:
+        doc["rotation"] = [[float(v) for v in row] for row in manifest.rotation]
     return doc
 
 
@@ -190,6 +192,7 @@ def documents_to_handoff(docs):
         command=tool.get("command"),
         created=m.get("created"),
         crs=m.get("crs"),
+        rotation=tuple(tuple(float(v) for v in row) for row in m["rotation"]) if "rotation" in m else None,
     )
     rooms = None
     if ROOMS in docs and docs[ROOMS] is not None:

@@ -105,6 +105,7 @@ class Manifest:
     command: Optional[str] = None
     created: Optional[str] = None
     crs: Optional[str] = None
+    rotation: Optional[Tuple[Tuple[float, float, float], ...]] = None   #: local = rotation @ (scan - origin)
 
 
 @dataclass(frozen=True)

@@ -24,6 +24,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..errors import ConfigError, InsufficientPointsError
+from .level_cloud import sample_normals
 from .settings import LevelSettings
 
 log = logging.getLogger(__name__)
@@ -70,24 +71,11 @@ def _cell_keys(cells):
 
 def _downsample(points, settings):
     """The voxel-downsampled cloud (a bounded seeded sample), its normals' |z| and the plan cell size."""
-    import open3d as o3d
-
-    rng = np.random.default_rng(0)
-    limit = settings.presample * settings.max_points
-    if len(points) > limit:
-        points = points[rng.random(len(points)) < limit / len(points)]
-    cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.ascontiguousarray(points, dtype=np.float64)))
-    cloud = cloud.voxel_down_sample(settings.voxel)
-    share = 1.0
-    if len(cloud.points) > settings.max_points:
-        share = settings.max_points / len(cloud.points)
-        keep = np.sort(rng.choice(len(cloud.points), settings.max_points, replace=False))
-        cloud = cloud.select_by_index(keep)
-    cloud.estimate_normals(o3d.geometry.KDTreeSearchParamKNN(settings.neighbours))
+    xyz, normals, share = sample_normals(points, settings=settings)
     # A sample of a share of the points holds that share of them per cell:
     # cells larger by 1 / sqrt(share) keep the expected counts, so a wider
     # footprint (several buildings) is judged like a single one.
-    return np.asarray(cloud.points), np.abs(np.asarray(cloud.normals)[:, 2]), settings.cell / np.sqrt(share)
+    return xyz, np.abs(normals[:, 2]), settings.cell / np.sqrt(share)
 
 
 def _peaks(counts, distance):

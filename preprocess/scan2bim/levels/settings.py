@@ -24,6 +24,17 @@ class LevelSettings:
     neighbours: int = setting(16, "Neighbours used to estimate a normal.", low=5, high=100)
     max_tilt: float = setting(10.0, "A point is on a horizontal surface when its normal is within this many "
                               "degrees of vertical.", low=1.0, high=45.0)
+    level_scan: bool = setting(True, "Level a tilted scan first: turn the cloud so that its horizontal "
+                               "surfaces are horizontal (the rotation is recorded in the manifest).")
+    level_points: int = setting(30_000, "The tilt is measured on at most this many downsampled points.",
+                                low=1000, high=10_000_000)
+    level_cone: float = setting(3.0, "The up direction is refined on the normals within this many degrees of "
+                                "the first estimate (the median normal within max_tilt of vertical).",
+                                low=0.2, high=20.0)
+    min_level_tilt: float = setting(0.2, "A scan tilted less than this (degrees) is taken as level and left "
+                                    "untouched.", low=0.0, high=10.0)
+    max_level_tilt: float = setting(8.0, "A scan tilted more than this (degrees) is not levelled (it is not a "
+                                    "tilted scan but a wrongly oriented one: see --up).", low=0.5, high=45.0)
     bin: float = setting(0.01, "Bin width (m) of the elevation histogram of horizontal points.",
                          low=0.001, high=0.1)
     min_separation: float = setting(0.12, "Two horizontal surfaces closer than this (m) in elevation are one.",

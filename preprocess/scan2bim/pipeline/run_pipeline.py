@@ -78,7 +78,7 @@ class _Stages:
         return result
 
 
-def _storey_walls(points, storey, settings, stages, first_id):
+def _storey_walls(points, storey, settings, stages, first_id, sensors=None):
     name = storey.name
     z = points[:, 2]
     margin = (1.0 - settings.spacing_share) / 2 * storey.height
@@ -89,7 +89,7 @@ def _storey_walls(points, storey, settings, stages, first_id):
         log.info("%s: points %.3f m apart, sparser than %.3f m: wall cells of %.3f m", name, spacing,
                  settings.reference_spacing, ws.voxel_size)
     clean = stages.run("clean_storey", name, len(points), clean_storey, points, storey.floor, storey.ceiling,
-                       settings=ws, count=lambda c: len(c.columns))
+                       sensors=sensors, settings=ws, count=lambda c: len(c.columns))
     faces = stages.run("find_wall_planes", name, len(clean.columns), find_wall_planes, clean.columns,
                        ceiling=storey.ceiling, settings=ws, count=lambda f: len(f.faces))
     kept = stages.run("drop_furniture", name, len(faces.faces), drop_furniture, faces.faces, floor=storey.floor,
@@ -134,19 +134,27 @@ def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
 
     from ..io.read_cloud import read_clouds
     from ..levels.detect_levels import detect_levels
+    from ..levels.level_cloud import level_cloud, measure_tilt
 
     stages = _Stages()
     names = ", ".join(str(p) for p in paths)
     cloud = stages.run("read", None, 0, read_clouds, list(paths), settings=settings.get("read"),
                        progress=progress, count=lambda c: len(c.points))
-    points = cloud.points
+    points, sensors = cloud.points, cloud.sensors
+    levelling = stages.run("level_cloud", None, len(points), measure_tilt, points, settings=settings.get("levels"),
+                           count=lambda lev: int(lev.applied))
+    if levelling.applied:
+        log.warning("%s: the floors lean %.2f degrees; the cloud is levelled (the manifest records the rotation)",
+                    names, levelling.tilt)
+        level_cloud(points, levelling)
+        sensors = None if sensors is None else sensors @ levelling.rotation.T
     if levels is None:
         levels = stages.run("detect_levels", None, len(points), detect_levels, points,
-                            settings=settings.get("levels"), source=names, sensors=cloud.sensors)
+                            settings=settings.get("levels"), source=names, sensors=sensors)
     ws = settings.get("walls")
     walls, views = [], []
     for storey in tqdm(levels, desc="walls", unit="storey", disable=not progress, leave=False):
-        found, view = _storey_walls(points, storey, ws, stages, 1)
+        found, view = _storey_walls(points, storey, ws, stages, 1, sensors)
         if not found:
             log.warning("%s (floor z=%.2f): no walls found", storey.name, storey.floor)
         walls.extend(found)
@@ -163,7 +171,7 @@ def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
     windows, doors = [], []
     for storey in levels:
         found = stages.run("detect_openings", storey.name, len(points), detect_openings, points, walls, storey,
-                           station=cloud.station, sensors=cloud.sensors, settings=settings.get("openings"),
+                           station=cloud.station, sensors=sensors, settings=settings.get("openings"),
                            first_ids=(len(windows) + 1, len(doors) + 1),
                            count=lambda r: len(r.windows) + len(r.doors))
         windows.extend(found.windows)
@@ -178,6 +186,7 @@ def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
     manifest = Manifest(
         levels=manifest_levels,
         origin=tuple(float(v) for v in cloud.origin), sources=tuple(cloud.sources), settings=settings.to_dict(),
+        rotation=tuple(tuple(float(v) for v in row) for row in levelling.rotation) if levelling.applied else None,
         tool_version=__version__, command=command,
         created=datetime.datetime.now(datetime.timezone.utc).replace(microsecond=0).isoformat())
     handoff = Handoff(manifest=manifest, walls=tuple(walls), windows=tuple(windows), doors=tuple(doors),

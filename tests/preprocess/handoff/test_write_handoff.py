@@ -26,7 +26,8 @@ def two_storey_handoff():
     manifest = Manifest(levels=levels, origin=(512340.0, 5403120.0, 245.0),
                         sources=(Source("scan.e57", 123456789, "ab" * 32, 4200000),),
                         settings={"walls": {"min_length": 0.5}}, tool_version="0.1.0",
-                        command="scan2bim run scan.e57", created="2026-12-14T12:00:00Z", crs="EPSG:25832")
+                        command="scan2bim run scan.e57", created="2026-12-14T12:00:00Z", crs="EPSG:25832",
+                        rotation=((0.6, -0.8, 0.0), (0.8, 0.6, 0.0), (0.0, 0.0, 1.0)))
     return Handoff(manifest, walls, windows, doors, rooms)
 
 
