@@ -15,6 +15,7 @@ import numpy as np
 from scipy import ndimage
 
 from .plan_raster import Raster, count_points, grid_for, grid_over
+from .trace_footprint import trace_footprint
 from .settings import WallSettings
 
 log = logging.getLogger(__name__)
@@ -63,11 +64,11 @@ def _disk(radius_cells):
     return xx * xx + yy * yy <= r * r + 1e-9
 
 
-def _footprint(ceiling_xy, grid, settings):
-    """The storey's inside: cells under seen ceiling, gaps closed and holes filled."""
+def _footprint(ceiling_xy, grid, settings, sensors=None):
+    """The storey's inside: cells under seen ceiling (or swept by rays to it), gaps closed and holes filled."""
     if len(ceiling_xy) == 0:
         return np.ones(grid.shape, dtype=bool), np.ones(grid.shape, dtype=bool)
-    seen = count_points(ceiling_xy, grid).values > 0
+    seen = (count_points(ceiling_xy, grid).values > 0) | trace_footprint(ceiling_xy, sensors, grid, settings=settings)
     close = settings.footprint_closing / grid.cell / 2.0
     pad = int(np.ceil(close)) + 2
     padded = np.pad(seen, pad)
@@ -135,7 +136,7 @@ def voxel_columns(points, *, voxel_size, z_bin, reach_z=np.inf):
     return Columns(xy, bins.astype(np.int64), bottom, top, weight.astype(np.int64), reach)
 
 
-def clean_storey(points, floor, ceiling, *, settings=WallSettings()):
+def clean_storey(points, floor, ceiling, *, sensors=None, settings=WallSettings()):
     """Crop ``points`` to the storey between ``floor`` and ``ceiling`` and reduce it for the wall stages.
 
     Parameters
@@ -144,6 +145,9 @@ def clean_storey(points, floor, ceiling, *, settings=WallSettings()):
         The whole cloud in local coordinates, z up.
     floor, ceiling : float
         The storey's floor and ceiling elevations (local z).
+    sensors : (s, 3) float64, optional
+        Sensor positions (local): the rays to the ceiling points add to the
+        footprint (:func:`~scan2bim.walls.trace_footprint.trace_footprint`).
     settings : WallSettings
         ``surface_band``, ``slice_bottom``, ``slice_top``, the footprint
         settings, ``voxel_size``, ``z_bin`` and the outlier thresholds.
@@ -186,7 +190,7 @@ def clean_storey(points, floor, ceiling, *, settings=WallSettings()):
         lo = hi = np.zeros(2)
     grid = grid_over(lo, hi, settings.footprint_cell, pad=int(np.ceil(
         (settings.footprint_margin + settings.footprint_closing) / settings.footprint_cell)) + 2)
-    interior, inside = _footprint(ceiling_xy, grid, settings)
+    interior, inside = _footprint(ceiling_xy, grid, settings, sensors)
     inside_r = Raster(grid.x0, grid.y0, grid.cell, inside)
     interior_r = Raster(grid.x0, grid.y0, grid.cell, interior)
     rows = rows[inside_r.sample(slice_xy, outside=False)]

@@ -173,6 +173,17 @@ def find_wall_planes(columns, *, ceiling, settings=WallSettings()):
     directions = dominant_directions(angle[flat], settings=s, min_mass=2 * min_cells)
     if not directions:
         return WallFaces((), ())
+    faces = _faces_of(tall, angle, flat, directions, min_cells, s)
+    refined = refine_directions(tall.xy, faces, directions, settings=s)
+    if refined != directions:
+        directions = refined
+        faces = _faces_of(tall, angle, flat, directions, min_cells, s)
+    log.debug("%d directions, %d faces", len(directions), len(faces))
+    return WallFaces(directions, tuple(faces))
+
+
+def _faces_of(tall, angle, flat, directions, min_cells, s):
+    """The faces of the columns ``tall`` along each of ``directions``, sorted by direction, offset and start."""
     dirs = np.array(directions)
     gaps = _angle_gap(angle[:, None], dirs[None, :])
     nearest = np.argmin(gaps, axis=1)
@@ -182,8 +193,57 @@ def find_wall_planes(columns, *, ceiling, settings=WallSettings()):
         sel = np.flatnonzero(member & (nearest == k))
         faces.extend(_faces_along(tall, sel, k, theta, min_cells, s))
     faces.sort(key=lambda f: (f.direction, f.offset, f.t0))
-    log.debug("%d directions, %d faces", len(directions), len(faces))
-    return WallFaces(directions, tuple(faces))
+    return faces
+
+
+def refine_directions(xy, faces, directions, *, settings=WallSettings()):
+    """``directions`` corrected by a line fit through the cells of their long faces.
+
+    The histogram of plan normals gives each dominant direction to within the
+    normals' noise, which on a sparse scan is several degrees: enough to split
+    one long wall into short pieces at different offsets. Here each direction
+    takes the length-weighted mean angle of the straight lines fitted (total
+    least squares) through the cells of its faces at least ``refine_length``
+    long. A direction with no such face is kept as it was. A direction is
+    turned, never flipped: one near 0 may become slightly negative, so that its
+    faces keep the sign of their offsets.
+
+    >>> rng = np.random.default_rng(3)
+    >>> t = rng.uniform(0, 6, 300)
+    >>> a = np.radians(2.0)
+    >>> xy = np.c_[np.cos(a) * 1.0 - np.sin(a) * t, np.sin(a) * 1.0 + np.cos(a) * t] + rng.normal(0, 0.01, (300, 2))
+    >>> face = Face(0, np.radians(6.0), 1.0, -1.0, 7.0, 1.0, 2.4, 0.1, 1.0, 300)
+    >>> round(float(np.degrees(refine_directions(xy, [face], (np.radians(6.0),))[0])), 1)
+    2.0
+    """
+    s = settings
+    sums = np.zeros((len(directions), 2))
+    for f in faces:
+        if f.length < s.refine_length:
+            continue
+        t = xy @ f.along
+        span = xy[(t >= f.t0) & (t <= f.t1)]
+        normal, centre, near = f.angle, f.point(0.5 * (f.t0 + f.t1)), span[:0]
+        for _ in range(s.refine_rounds):     # the band follows the line as its angle is corrected
+            n = np.array([np.cos(normal), np.sin(normal)])
+            near = span[np.abs((span - centre) @ n) <= 2 * s.face_band]
+            if len(near) < 3:
+                break
+            centre = near.mean(axis=0)
+            _, _, vt = np.linalg.svd(near - centre, full_matrices=False)
+            normal = float(np.arctan2(vt[1, 1], vt[1, 0]))
+        if len(near) < 3 or _angle_gap(normal, directions[f.direction]) > np.radians(s.direction_tolerance):
+            continue
+        w = f.length * len(near)
+        sums[f.direction] += w * np.array([np.cos(2 * normal), np.sin(2 * normal)])
+    out = []
+    for k, theta in enumerate(directions):
+        if not sums[k].any():
+            out.append(float(theta))
+            continue
+        fitted = 0.5 * np.arctan2(sums[k, 1], sums[k, 0])
+        out.append(float(theta + ((fitted - theta + np.pi / 2) % np.pi - np.pi / 2)))   # the turn, not a flip
+    return tuple(out)
 
 
 def _faces_along(cols, sel, k, theta, min_cells, s):
@@ -202,6 +262,7 @@ def _faces_along(cols, sel, k, theta, min_cells, s):
     peaks = peaks[np.argsort(-mass[peaks])]
     free = np.ones(len(sel), dtype=bool)
     lintel = _lintels(cols, n, u, s)
+    top_near = _lintels(cols, n, u, s, band=max(s.top_search, s.face_band))
     out = []
     for p in peaks:
         centre = lo + (p + 0.5) * s.offset_bin
@@ -216,19 +277,23 @@ def _faces_along(cols, sel, k, theta, min_cells, s):
             t0, t1 = float(t[r].min()), float(t[r].max())
             if t1 - t0 < s.min_face_length:
                 continue
-            out.append(_face(cols, sel[r], k, theta, float(np.mean(d[r])), t0, t1, t[r], s))
+            out.append(_face(cols, sel[r], k, theta, float(np.mean(d[r])), t0, t1, t[r], top_near(centre), s))
     return out
 
 
-def _lintels(cols, n, u, s):
-    """A function giving, for a face line's offset, the sorted ``t`` of the columns on it that reach the ceiling."""
+def _lintels(cols, n, u, s, band=None):
+    """A function giving, for a face line's offset, the sorted ``t`` of the columns on it that reach the ceiling.
+
+    "On it" is within ``band`` of the line (``face_band`` by default).
+    """
+    band = s.face_band if band is None else band
     top = np.flatnonzero(cols.reach)
     d = cols.xy[top] @ n
     order = np.argsort(d)
     d, t = d[order], (cols.xy[top] @ u)[order]
 
     def lintel(centre):
-        lo, hi = np.searchsorted(d, [centre - s.face_band, centre + s.face_band])
+        lo, hi = np.searchsorted(d, [centre - band, centre + band])
         return np.sort(t[lo:hi])
     return lintel
 
@@ -267,7 +332,8 @@ def _past_doors(runs, t, lintel_t, s):
     return [np.concatenate(g) for g in groups if g]
 
 
-def _face(cols, rows, k, theta, offset, t0, t1, t, s):
+def _face(cols, rows, k, theta, offset, t0, t1, t, top_t, s):
+    """The face of the columns ``rows`` (at ``t`` along it); ``top_t`` are the columns near it reaching the ceiling."""
     step = s.coverage_step
     nb = max(int(np.ceil((t1 - t0) / step)), 1)
     b = np.minimum(((t - t0) / step).astype(np.int64), nb - 1)
@@ -275,6 +341,8 @@ def _face(cols, rows, k, theta, offset, t0, t1, t, s):
     covered[b] = True
     reached = np.zeros(nb, dtype=bool)
     reached[b[cols.reach[rows]]] = True
+    top_t = top_t[(top_t >= t0) & (top_t <= t1)]
+    reached[np.minimum(((top_t - t0) / step).astype(np.int64), nb - 1)] = True
     return Face(direction=k, angle=float(theta), offset=offset, t0=t0, t1=t1,
                 top_share=float(reached.mean()), top=float(np.percentile(cols.top[rows], 90)),
                 bottom=float(np.percentile(cols.bottom[rows], 10)), coverage=float(covered.mean()),

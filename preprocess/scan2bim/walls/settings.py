@@ -47,6 +47,14 @@ class WallSettings:
                                "seen inside); finer than the thinnest wall's half.", low=0.01, high=0.5)
     footprint_closing: float = setting(0.5, "Gaps (m) in the ceiling points closed before the footprint "
                                        "is filled (lamps, shadows).", low=0.0, high=5.0)
+    ray_bearing_step: float = setting(1.0, "Where the sensor positions are known, the footprint also takes the "
+                                      "plan area swept by the rays to the ceiling, in wedges of this many "
+                                      "degrees of bearing (a far ceiling seen as sparse rings).", low=0.1, high=30.0)
+    ray_max_blank: float = setting(5.0, "... a wedge with no ray takes the shorter reach of its neighbours when "
+                                   "the blank spans at most this many degrees.", low=0.0, high=45.0)
+    ray_gap_share: float = setting(0.1, "... a wedge reaches out to its ceiling points until a gap longer than "
+                                   "footprint_closing plus this share of the distance from the sensor (a wall, "
+                                   "or a window to the outside).", low=0.0, high=1.0)
     min_ceiling_area: float = setting(2.0, "Patches of seen ceiling smaller than this (m²) are not part of the "
                                       "building's footprint (specks seen outside).", low=0.0, high=1000.0)
     footprint_margin: float = setting(0.6, "The footprint is grown by this (m) before outside points are cut, "
@@ -73,6 +81,11 @@ class WallSettings:
                                           low=0.2, high=45.0)
     direction_tolerance: float = setting(8.0, "A cell belongs to a dominant direction when its normal is "
                                          "within this many degrees of it.", low=0.5, high=30.0)
+    refine_length: float = setting(1.5, "Faces at least this long (m) correct their direction's angle by a line "
+                                   "fit through their cells (a sparse scan's normals are off by degrees).",
+                                   low=0.1, high=50.0)
+    refine_rounds: int = setting(3, "Rounds of that line fit, each taking the cells near the line of the round "
+                                 "before.", low=1, high=20)
     offset_bin: float = setting(0.005, "Bin (m) of the histogram of face offsets along a direction.",
                                 low=0.001, high=0.1)
     face_band: float = setting(0.02, "Half-width (m) of a face: cells this close to a face line belong to it.",
@@ -91,8 +104,13 @@ class WallSettings:
     top_band: float = setting(0.05, "A face reaches the ceiling where it has points within this (m) under the "
                               "top of the wall slice (furniture stops at least a hand's width short).",
                               low=0.01, high=2.0)
+    top_search: float = setting(0.02, "A face reaches the ceiling where a column within this distance (m) of its "
+                                "line does (the top of a wall that leans, or of a sparse scan's wall, falls in "
+                                "the cells beside its body).", low=0.0, high=0.5)
     min_top_coverage: float = setting(0.5, "Share of a face's length that must reach the ceiling for it to "
                                       "be a full-height wall face.", low=0.0, high=1.0)
+    min_face_height: float = setting(0.4, "A face spanning less than this (m) from its bottom to its top is a "
+                                     "beam, a lamp or a table's edge, not a wall.", low=0.0, high=5.0)
     min_short_wall_height: float = setting(1.0, "A face that stops short of the ceiling is still a wall when "
                                            "it is at least this tall (m) and stands free.", low=0.1, high=5.0)
     furniture_depth: float = setting(1.0, "A face that stops short and stands within this (m) in front of a "

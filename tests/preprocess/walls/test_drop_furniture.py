@@ -29,3 +29,9 @@ def test_a_tall_face_standing_free_with_floor_on_both_sides_is_a_wall_that_stops
 
 def test_no_faces_give_none():
     assert drop_furniture((), floor=0.0) == ()
+
+
+def test_a_beam_under_the_ceiling_is_no_wall_but_a_wall_seen_above_a_wardrobe_is():
+    beam = Face(0, 0.0, 1.0, 0.0, 3.0, 1.0, 2.65, 2.35, 1.0, 60)          # 30 cm deep, reaches the ceiling
+    above_wardrobe = Face(0, 0.0, 4.0, 0.0, 3.0, 1.0, 2.65, 2.0, 1.0, 80)  # only its top 65 cm seen
+    assert drop_furniture([beam, above_wardrobe], floor=0.0) == (above_wardrobe,)
