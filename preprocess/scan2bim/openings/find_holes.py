@@ -88,6 +88,33 @@ def _close(mask, cells):
     return closed[cells + 1:-cells - 1, cells + 1:-cells - 1]
 
 
+def _close_sparse(solid, counts, settings):
+    """``solid`` closed as far as the face's point spacing asks: ``closing_cells``, more where it was scanned sparsely.
+
+    A face seen from far away (or at a slant) has its points farther apart than
+    a cell, and the gaps between them are not holes. The spacing is estimated
+    per square block of ``spacing_block`` metres from its point count
+    (``block / sqrt(count)``); a block whose points are ``k`` cells apart is
+    closed ``ceil(k / 2)`` times, at least ``closing_cells`` and at most
+    ``max_closing`` metres' worth of cells (a real opening is wider).
+    """
+    cell = settings.cell
+    block = max(1, int(round(settings.spacing_block / cell)))
+    top = max(settings.closing_cells, int(math.ceil(settings.max_closing / cell)))
+    nb = (-(-solid.shape[0] // block), -(-solid.shape[1] // block))
+    padded = np.zeros((nb[0] * block, nb[1] * block), dtype=np.int64)
+    padded[:solid.shape[0], :solid.shape[1]] = counts
+    n = padded.reshape(nb[0], block, nb[1], block).sum(axis=(1, 3))
+    with np.errstate(divide="ignore"):
+        k = block / np.sqrt(n)
+    times = np.where(n > 0, np.clip(np.ceil(k / 2.0), settings.closing_cells, top), settings.closing_cells)
+    times = np.repeat(np.repeat(times.astype(np.int64), block, axis=0), block, axis=1)[:solid.shape[0], :solid.shape[1]]
+    out = _close(solid, settings.closing_cells)
+    for r in np.unique(times[times > settings.closing_cells]):
+        out |= _close(solid, int(r)) & (times == r)
+    return out
+
+
 def _rect(sl, cell):
     return sl[0].start * cell, sl[0].stop * cell, sl[1].start * cell, sl[1].stop * cell
 
@@ -126,9 +153,8 @@ def find_holes(near, rays, frame, *, settings):
     if len(near.u) == 0:
         return ()
     left, right, _ = face_masks(near, frame, settings=settings)
-    solid = (_raster(near.u[left], near.v[left], shape, cell) > 0) | (
-        _raster(near.u[right], near.v[right], shape, cell) > 0)
-    solid = _close(solid, settings.closing_cells)
+    counts = _raster(near.u[left | right], near.v[left | right], shape, cell)
+    solid = _close_sparse(counts > 0, counts, settings)
     cu, cv = rays.u, rays.v
     inside = (cu >= 0) & (cu <= frame.length) & (cv >= 0) & (cv <= frame.height)
     through = _raster(cu[inside], cv[inside], shape, cell)
@@ -137,7 +163,8 @@ def find_holes(near, rays, frame, *, settings):
     entries = _raster(eu[inside], ev[inside], shape, cell)
     su, sv = rays.shadow_u, rays.shadow_v
     inside = (su >= 0) & (su <= frame.length) & (sv >= 0) & (sv <= frame.height)
-    hidden = (_raster(su[inside], sv[inside], shape, cell) > 0) & (through == 0) & (entries == 0)
+    shadows = _raster(su[inside], sv[inside], shape, cell)
+    hidden = _close_sparse(shadows > 0, shadows, settings) & (through == 0) & (entries == 0)
     open_cells = ~solid
     holes = []
     grow = int(math.ceil(settings.seed_gap / cell))

@@ -46,10 +46,8 @@ class OpeningSettings:
                                  "wall's thickness, was reached through an opening in that face.", low=0.03,
                                  high=1.0)
     shadow_gap: float = setting(0.05, "A point this far (m) or more in front of the face its sensor sees casts "
-                                "a shadow on the wall (furniture, a door leaf): the wall behind is hidden there.",
-                                low=0.0, high=1.0)
-    shadow_reach: float = setting(1.2, "... and less than this far (m): furniture; farther points are walls of "
-                                  "other rooms.", low=0.1, high=10.0)
+                                "a shadow on the wall (furniture, a door leaf, however far from the wall): the "
+                                "wall behind is hidden there. Points on walls cast none.", low=0.0, high=1.0)
     sensor_height: float = setting(1.5, "Sensor height (m) above the floor assumed when a station's sensor "
                                    "position is unknown and is estimated from its points.", low=0.2, high=3.0)
     sensor_cell: float = setting(0.1, "Plan cell (m) of the density peak that locates an unknown sensor "
@@ -58,6 +56,11 @@ class OpeningSettings:
     cell: float = setting(0.04, "Cell size (m) of the wall-face rasters.", low=0.01, high=0.2)
     closing_cells: int = setting(1, "Gaps in a face's points up to twice this many cells are closed (sparse "
                                  "scanning is not a hole).", low=0, high=10)
+    spacing_block: float = setting(0.32, "Side (m) of the blocks of a face whose point count gives the spacing of "
+                                   "its points (a face scanned from far away has them farther apart).",
+                                   low=0.05, high=2.0)
+    max_closing: float = setting(0.16, "Gaps in a sparsely scanned face are closed up to twice this (m) at most "
+                                 "(narrower than any opening).", low=0.0, high=0.5)
     min_through_rays: int = setting(12, "A hole is an opening when at least this many rays pass through it.",
                                     low=1, high=100000)
     min_through_share: float = setting(0.02, "... and rays pass through at least this share of its cells.",

@@ -160,12 +160,13 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0):
     ray crossed the near face: thick walls let few rays right through an
     opening seen at an angle.
 
-    A point casts a shadow when it lies more than ``shadow_gap`` but less than
-    ``shadow_reach`` in front of the face its sensor sees (farther points are
-    other rooms' walls, seen by stations that do not look at this wall); points
-    on the faces of any of ``frames`` cast none (a wall meeting this one hides it
-    from some stations only, and others may see through an opening there). An even sample of at most ``ray_points`` points is
-    traced. No points or no frames give empty arrays.
+    A point casts a shadow when it lies more than ``shadow_gap`` in front of the
+    face its sensor sees, however far (a door leaf standing in a corridor hides
+    the doorway at its end as surely as a cabinet against the wall); points on
+    the faces of any of ``frames`` cast none (a wall meeting this one hides it
+    from some stations only, and others may see through an opening there). An
+    even sample of at most ``ray_points`` points is traced. No points or no
+    frames give empty arrays.
     """
     out = [([], [], [], [], [], []) for _ in frames]
     if len(points) == 0 or not len(frames):
@@ -210,9 +211,8 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0):
                 # a point deep inside the thickness (a jamb, a sill, the floor in a doorway) was reached
                 # through the near face: its ray entered the opening there
                 entered = ~beyond & (depth < f.half - settings.entry_depth) & (depth > -f.half)
-                front = ((depth > f.half + settings.shadow_gap) & (depth < f.half + settings.shadow_reach)
-                         & (dn * sign < 0))
-                front[front] = on_wall.off(ids[i0:i1][front])
+                # any point between the sensor and the wall hides the wall behind it, however far from it
+                front = (depth > f.half + settings.shadow_gap) & (dn * sign < 0)
                 pick = beyond | front | entered
                 if not pick.any():
                     continue
@@ -221,6 +221,9 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0):
                 u = u_s + t * (r[:, :2] @ f.direction)
                 v = sensor[2] + t * r[:, 2] - f.floor
                 keep = (u >= -extend) & (u <= f.length + extend) & (v >= 0.0) & (v <= f.height)
+                # points on the walls cast no shadow; only those whose ray meets this wall are tested
+                shade = keep & ~beyond & ~entered
+                keep[shade] = on_wall.off(ids[i0:i1][pick][shade])
                 out[k][0].append(u[keep & beyond])
                 out[k][1].append(v[keep & beyond])
                 out[k][2].append(u[keep & ~beyond & ~entered])

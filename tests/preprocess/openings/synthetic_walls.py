@@ -39,3 +39,26 @@ def box_points(x0, x1, y0, y1, z0, z1, *, step=STEP):
     """Points on the face y = y1 of a box (the front of a cabinet seen from +y)."""
     x, z = np.meshgrid(np.arange(x0, x1, step), np.arange(z0, z1, step))
     return np.column_stack([x.ravel(), np.full(x.size, y1), z.ravel()])
+
+
+def cast_rays(sensor, rects, *, step_deg, azimuths, elevations, reach=30.0):
+    """The points a scanner at ``sensor`` sees among axis-aligned rectangles, one ray every ``step_deg``.
+
+    ``rects`` are ``(axis, value, (lo, hi), (lo, hi))``: the plane ``coord[axis] == value`` bounded on the other
+    two axes (in increasing axis order); ``azimuths`` and ``elevations`` are (low, high) in degrees. Each ray
+    returns its nearest hit within ``reach``; rays that hit nothing return nothing (glass, the sky).
+    """
+    az, el = np.meshgrid(np.radians(np.arange(*azimuths, step_deg)), np.radians(np.arange(*elevations, step_deg)))
+    d = np.column_stack([(np.cos(el) * np.cos(az)).ravel(), (np.cos(el) * np.sin(az)).ravel(), np.sin(el).ravel()])
+    best = np.full(len(d), reach)
+    for axis, value, first, second in rects:
+        others = [k for k in range(3) if k != axis]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (value - sensor[axis]) / d[:, axis]
+            hit = sensor + d * t[:, None]
+        inside = (t > 0) & (t < best)
+        for k, (lo, hi) in zip(others, (first, second)):
+            inside &= (hit[:, k] >= lo) & (hit[:, k] <= hi)
+        best[inside] = t[inside]
+    seen = best < reach
+    return sensor + d[seen] * best[seen, None]

@@ -7,7 +7,8 @@ from scan2bim.levels.detect_levels import Storey
 from scan2bim.openings.detect_openings import detect_openings
 from scan2bim.openings.settings import OpeningSettings
 
-from tests.preprocess.openings.synthetic_walls import HALF, box_points, face_grid, host_wall, rays_through
+from tests.preprocess.openings.synthetic_walls import (HALF, HEIGHT, box_points, cast_rays, face_grid, host_wall,
+                                                    rays_through)
 
 STOREY = Storey("Level 0", 0.0, 2.5)
 SENSOR = np.array([2.5, 2.0, 1.5])
@@ -169,3 +170,23 @@ def test_a_window_is_measured_on_the_faces_the_points_show_when_the_wall_width_o
     assert doors == ()
     assert abs(w.width - 1.2) <= 0.03 and abs(w.height - 1.2) <= 0.03 and abs(w.sill - 0.9) <= 0.03
     assert w.position[1] == pytest.approx(offset, abs=1e-9)   # on the wall's own centre-line
+
+
+def test_a_doorway_seen_from_far_past_door_leaves_standing_in_a_corridor_is_still_a_door():
+    # the doorway at a corridor's end, seen only from 12 m away (points 10 cm apart) past two door leaves
+    # standing open 4 and 5 m in front of it: most of the wall around it is hidden, few rays pass through
+    sensor = np.array([2.5, 12.0, 1.5])
+    doorway = (2.0, 3.1, 2.1)
+    rects = [(1, HALF, (0.0, doorway[0]), (0.0, HEIGHT)), (1, HALF, (doorway[1], 5.0), (0.0, HEIGHT)),
+             (1, HALF, doorway[:2], (doorway[2], HEIGHT)),
+             (2, 0.0, (-20.0, 25.0), (-40.0, -HALF)),          # the ground outside
+             (2, 0.0, (0.0, 5.0), (HALF, 13.0)), (2, HEIGHT, (0.0, 5.0), (HALF, 13.0)),   # floor, ceiling
+             (1, 4.0, (0.9, 2.35), (0.0, 2.1)), (1, 5.0, (2.72, 4.0), (0.0, 2.1))]        # the two leaves
+    points = cast_rays(sensor, rects, step_deg=0.5, azimuths=(-150, -30), elevations=(-60, 60))
+    windows, doors = detect_openings(points, [host_wall(exterior=True)], STOREY,
+                                     station=np.zeros(len(points), dtype=np.int32), sensors=sensor[None],
+                                     settings=SETTINGS)
+    assert windows == ()
+    (d,) = doors
+    assert abs(d.position[0] - 2.55) <= 0.35          # where the doorway is (evaluate's matching radius)
+    assert d.height >= 1.8 and d.width <= 1.1 + 0.03   # a door's height; no wider than the doorway
