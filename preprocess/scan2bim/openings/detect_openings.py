@@ -245,8 +245,9 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
     frames = [wall_frame(w, floor=storey.floor) for w in mine]
     top = max(f.floor + f.height for f in frames)
     in_storey = (points[:, 2] >= storey.floor - settings.face_outside) & (points[:, 2] <= top + settings.face_outside)
-    storey_points = points[in_storey]
-    storey_station = None if station is None else np.asarray(station)[in_storey]
+    every = bool(in_storey.all())      # one storey: its points are all the points, no copy
+    storey_points = points if every else points[in_storey]
+    storey_station = None if station is None else np.asarray(station) if every else np.asarray(station)[in_storey]
     sensors = _sensors(storey_points, storey_station, station, sensors, storey.floor, settings)
     index = PlanIndex(storey_points, cell=settings.index_cell)
     # the faces where the points are: openings are measured in these frames, placed on the walls' own lines
