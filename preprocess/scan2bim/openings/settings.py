@@ -48,6 +48,8 @@ class OpeningSettings:
     shadow_gap: float = setting(0.05, "A point this far (m) or more in front of the face its sensor sees casts "
                                 "a shadow on the wall (furniture, a door leaf, however far from the wall): the "
                                 "wall behind is hidden there. Points on walls cast none.", low=0.0, high=1.0)
+    shadow_reach: float = setting(30.0, "... and less than this far (m) in front of it (1.2 was the old limit: "
+                                  "only furniture against the wall).", low=0.1, high=1000.0)
     sensor_height: float = setting(1.5, "Sensor height (m) above the floor assumed when a station's sensor "
                                    "position is unknown and is estimated from its points.", low=0.2, high=3.0)
     sensor_cell: float = setting(0.1, "Plan cell (m) of the density peak that locates an unknown sensor "

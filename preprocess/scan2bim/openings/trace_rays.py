@@ -161,7 +161,7 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0):
     opening seen at an angle.
 
     A point casts a shadow when it lies more than ``shadow_gap`` in front of the
-    face its sensor sees, however far (a door leaf standing in a corridor hides
+    face its sensor sees, up to ``shadow_reach`` (a door leaf standing in a corridor hides
     the doorway at its end as surely as a cabinet against the wall); points on
     the faces of any of ``frames`` cast none (a wall meeting this one hides it
     from some stations only, and others may see through an opening there). An
@@ -212,7 +212,8 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0):
                 # through the near face: its ray entered the opening there
                 entered = ~beyond & (depth < f.half - settings.entry_depth) & (depth > -f.half)
                 # any point between the sensor and the wall hides the wall behind it, however far from it
-                front = (depth > f.half + settings.shadow_gap) & (dn * sign < 0)
+                front = ((depth > f.half + settings.shadow_gap) & (depth < f.half + settings.shadow_reach)
+                         & (dn * sign < 0))
                 pick = beyond | front | entered
                 if not pick.any():
                     continue
