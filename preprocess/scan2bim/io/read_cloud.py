@@ -52,7 +52,7 @@ class Cloud:
 
     points: np.ndarray             # (N, 3) float64, local metres (scan coordinates minus origin), z up
     origin: tuple                  # (x, y, z): the rounded origin that was subtracted
-    station: Optional[np.ndarray]  # (N,) int32 station index per point, or None when the files give none
+    station: Optional[np.ndarray]  # (N,) station index per point (uint8 up to 256 stations), or None when none
     sensors: Optional[np.ndarray]  # (S, 3) float64 local sensor positions by station (NaN where unknown)
     sources: tuple                 # one scan2bim.handoff.model.Source per input file
     dropped: int                   # non-finite points dropped

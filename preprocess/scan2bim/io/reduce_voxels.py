@@ -20,11 +20,15 @@ they outgrow a budget, so memory follows the occupied voxels, not the input.
 import numpy as np
 
 from ..errors import InputFileError
+from .release_memory import release_memory
 
 #: Cells per axis (either side of the origin) accepted before the span is refused.
 _CELL_LIMIT = 1 << 20
 #: Key bits left for the point index when the station range is reserved up front (a chunk of 4 M points).
 _INDEX_BITS = 22
+#: Bytes of parts freed while the result is built after which the heap's free pages are given back: often
+#: enough that parts and result are not held side by side, seldom enough that few pages fault in again.
+_RELEASE_BYTES = 256 << 20
 
 
 class _Packing:
@@ -211,39 +215,54 @@ class VoxelSums:
             self.held[station] = self.reduced[station] = len(self.parts[station][0][0])
 
     def result(self):
-        """``(points, station)``: the ``(m, 3)`` centroids (or points) and their int32 stations, by station.
+        """``(points, station)``: the ``(m, 3)`` centroids (or points) and their stations, by station.
 
-        Called once: the held parts are let go while the result is built.
+        The stations come in the smallest unsigned type that holds them
+        (``uint8`` up to 256 stations): a 100 M point scan keeps tens of
+        millions of points, and the station array is with them to the end.
+        Called once: the held parts are let go station by station as the
+        result grows in place (``realloc``), so that the parts and the whole
+        result are never held side by side.
         """
         stations = sorted(self.parts)
-        pieces = []  # (station, (n, 3) points or three centroid columns), freed one by one as they are copied
+        points = np.empty((0, 3))
+        station = np.empty(0, dtype=np.min_scalar_type(stations[-1] if stations else 0))
+        freed = 0
         for s in stations:
-            if self.voxel <= 0:
-                pieces.extend((s, xyz) for xyz in self.parts.pop(s))
-                continue
             parts = self.parts.pop(s)
-            _, sums, counts = _merged(parts) if len(parts) > 1 else parts[0]
-            del parts
-            for column in sums:  # centroids in place of the sums; keys and counts go
-                column /= counts
-            pieces.append((s, sums))
-        sizes = [len(xyz) if self.voxel <= 0 else len(xyz[0]) for _, xyz in pieces]
-        points = np.empty((sum(sizes), 3))
-        station = np.empty(len(points), dtype=np.int32)
-        start = 0
-        pieces.reverse()
-        for size in sizes:
-            s, xyz = pieces.pop()
-            stop = start + size
-            if self.voxel <= 0:
-                points[start:stop] = xyz
-            else:
-                for axis in range(3):
-                    points[start:stop, axis] = xyz[axis]
-            station[start:stop] = s
-            start = stop
-            del xyz
+            freed += sum(_nbytes(part) for part in parts)
+            if self.voxel > 0:
+                _, sums, counts = _merged(parts) if len(parts) > 1 else parts[0]
+                for column in sums:  # centroids in place of the sums; keys and counts go
+                    column /= counts
+                parts = [sums]
+                del sums, counts
+            parts.reverse()
+            while parts:
+                block = parts.pop()  # (n, 3) points, or three centroid columns
+                start = len(points)
+                stop = start + len(block if self.voxel <= 0 else block[0])
+                points.resize((stop, 3), refcheck=False)  # nothing else refers to them
+                station.resize(stop, refcheck=False)
+                if self.voxel <= 0:
+                    points[start:] = block
+                else:
+                    for axis in range(3):
+                        points[start:, axis] = block[axis]
+                station[start:] = s
+                del block
+            if freed >= _RELEASE_BYTES:  # the parts freed on the heap go back before the result grows more
+                release_memory()
+                freed = 0
         return points, station
+
+
+def _nbytes(part):
+    """Bytes of one held part: raw points, or keys, three sums and counts."""
+    if isinstance(part, np.ndarray):
+        return part.nbytes
+    keys, sums, counts = part
+    return keys.nbytes + sum(c.nbytes for c in sums) + counts.nbytes
 
 
 def _merged(parts):

@@ -73,3 +73,18 @@ def test_a_cloud_spanning_too_many_voxels_is_refused_with_the_fix():
     sums = VoxelSums(0.001, 10)
     with pytest.raises(InputFileError, match="larger \\[read\\] voxel"):
         sums.add(np.array([[0.0, 0.0, 0.0], [5000.0, 0.0, 0.0]]), 0)
+
+
+@pytest.mark.parametrize("last, kind", [(4, np.uint8), (255, np.uint8), (256, np.uint16), (70_000, np.uint32)])
+def test_the_stations_come_in_the_smallest_unsigned_type_that_holds_them(last, kind):
+    # a 100 M point scan keeps tens of millions of points: 1 byte a station instead of 4 is 200 MB
+    xyz = np.array([[0.1, 0.1, 0.1], [0.2, 0.2, 0.2], [5.0, 5.0, 5.0]])
+    points, stations = _reduced(xyz, np.array([0, last, last]), 1.0, chunk=2, budget=10)
+    assert stations.dtype == kind
+    assert stations.tolist() == [0, last, last]
+    assert points.tolist() == [[0.1, 0.1, 0.1], [0.2, 0.2, 0.2], [5.0, 5.0, 5.0]]
+
+
+def test_a_reduction_given_no_points_gives_an_empty_cloud():
+    points, stations = VoxelSums(0.01, 10).result()
+    assert points.shape == (0, 3) and len(stations) == 0
