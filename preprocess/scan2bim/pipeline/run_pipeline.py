@@ -17,6 +17,7 @@ from ..handoff.model import Handoff, Level, Manifest
 from ..walls.adapt_settings import adapt_settings, point_spacing
 from ..walls.clean_storey import clean_storey
 from ..walls.drop_furniture import drop_furniture
+from ..walls.find_edge_faces import find_edge_faces
 from ..walls.find_wall_planes import find_wall_planes
 from ..walls.measure_walls import measure_walls
 from ..walls.pair_faces import pair_faces
@@ -92,7 +93,9 @@ def _storey_walls(points, storey, settings, stages, first_id, sensors=None):
                        sensors=sensors, settings=ws, count=lambda c: len(c.columns))
     faces = stages.run("find_wall_planes", name, len(clean.columns), find_wall_planes, clean.columns,
                        ceiling=storey.ceiling, settings=ws, count=lambda f: len(f.faces))
-    kept = stages.run("drop_furniture", name, len(faces.faces), drop_furniture, faces.faces, floor=storey.floor,
+    found = stages.run("find_edge_faces", name, len(faces.faces), find_edge_faces, faces.faces, faces.directions,
+                       clean.interior, clean.columns, sensors=sensors, settings=ws)
+    kept = stages.run("drop_furniture", name, len(found), drop_furniture, found, floor=storey.floor,
                       floor_seen=clean.floor_seen, free=clean.ceiling_seen, settings=ws)
     route = trace_regions if ws.route == "regions" else pair_faces
     lines = stages.run(route.__name__, name, len(kept), route, kept, clean.free, clean.interior,

@@ -55,6 +55,9 @@ class WallSettings:
     ray_gap_share: float = setting(0.1, "... a wedge reaches out to its ceiling points until a gap longer than "
                                    "footprint_closing plus this share of the distance from the sensor (a wall, "
                                    "or a window to the outside).", low=0.0, high=1.0)
+    footprint_stations: bool = setting(True, "Where the sensor positions are known, the footprint is the parts "
+                                       "of the seen ceiling a sensor stood under: a room seen only through an "
+                                       "opening is outside the scan (its walls would be guesses).")
     min_ceiling_area: float = setting(2.0, "Patches of seen ceiling smaller than this (m²) are not part of the "
                                       "building's footprint (specks seen outside).", low=0.0, high=1000.0)
     footprint_margin: float = setting(0.6, "The footprint is grown by this (m) before outside points are cut, "
@@ -100,6 +103,19 @@ class WallSettings:
                                   "is kept as part of the face it continues when the gap between them is at "
                                   "most this long (m) and bridged by the wall (lintel or leaf columns).",
                                   low=0.0, high=5.0)
+    # find_edge_faces
+    edge_faces: bool = setting(True, "A long straight stretch of the footprint's edge with no face on it but "
+                               "wall columns along it is a face (a far wall seen as scattered scan lines).")
+    edge_min_length: float = setting(2.0, "Shortest stretch (m) of the footprint's edge taken as a face.",
+                                     low=0.1, high=50.0)
+    edge_search: float = setting(0.4, "Columns within this distance (m) of the edge support it; the face "
+                                 "lies at their median offset.", low=0.01, high=2.0)
+    edge_min_columns: float = setting(3.0, "Fewest supporting columns per metre of edge.", low=0.1, high=100.0)
+    edge_quantile: float = setting(0.8, "The face lies at this quantile of those columns' depths outwards (the "
+                                   "wall behind the furniture standing along it).", low=0.0, high=1.0)
+    edge_outside: float = setting(1.5, "The outside must lie this far (m) beyond the edge (not the next room, "
+                                  "seen through an opening) ...", low=0.1, high=20.0)
+    edge_outside_share: float = setting(0.8, "... along at least this share of its length.", low=0.0, high=1.0)
     # drop_furniture
     top_band: float = setting(0.05, "A face reaches the ceiling where it has points within this (m) under the "
                               "top of the wall slice (furniture stops at least a hand's width short).",

@@ -47,19 +47,38 @@ def test_profile_prints_each_stage_and_the_peak_memory(sample_run):
     assert "peak memory" in text and "bytes per point" in text
 
 
-@pytest.mark.xfail(reason="known gap: the real room's walls are sparse and uneven; too few faces reach the "
-                   "ceiling band, so the ring is not closed yet (see the walls report)", strict=True)
+def _real_room(scan, folder):
+    assert main(["-q", "run", str(REAL_DATA / "pcl_room" / scan), "-o", str(folder)]) == 0
+    return read_handoff(folder)
+
+
+@pytest.fixture(scope="module")
+def real_rooms(tmp_path_factory):
+    """Both PCL scans of the same furnished room, run end to end (one station each, 5 cm spacing, tilted)."""
+    base = tmp_path_factory.mktemp("pcl_room")
+    return {scan: _real_room(scan, base / scan) for scan in ("room_scan1.pcd", "room_scan2.pcd")}
+
+
 @pytest.mark.parametrize("scan", ["room_scan1.pcd", "room_scan2.pcd"])
-def test_a_real_room_scan_gives_its_floor_ceiling_and_a_ring_of_walls(scan, tmp_path):
-    out = tmp_path / "room"
-    assert main(["-q", "run", str(REAL_DATA / "pcl_room" / scan), "-o", str(out)]) == 0
-    handoff = read_handoff(out)
+def test_a_real_room_scan_gives_its_floor_ceiling_and_a_closed_ring_of_walls(real_rooms, scan):
+    from shapely import Point, Polygon
+    handoff = real_rooms[scan]
     (level,) = handoff.manifest.levels
     assert -1.4 < level.elevation < -1.15 and 2.6 < level.height < 3.2
+    assert handoff.manifest.rotation is not None              # the scan leans 1-2 degrees: it was levelled
+    (room,) = handoff.rooms                                    # the exterior walls close around one room
+    assert 40.0 < room.area < 55.0
     exterior = [w for w in handoff.walls if w.exterior]
-    assert len(exterior) >= 4
-    xs = [p for w in handoff.walls for p in (w.start, w.end)]
-    assert all(abs(x) < 6 and abs(y) < 6 for x, y in xs)       # nothing from the outside points, 10+ m away
+    assert len(exterior) == 4
+    grown = Polygon(room.outline).buffer(0.8)                  # nothing from the points seen through openings
+    assert all(grown.contains(Point(p)) for w in handoff.walls for p in (w.start, w.end))
+
+
+def test_the_two_scans_of_the_room_agree_on_its_size(real_rooms):
+    (a,), (b,) = real_rooms["room_scan1.pcd"].rooms, real_rooms["room_scan2.pcd"].rooms
+    assert abs(a.area - b.area) / b.area < 0.03
+    lengths = [sorted(round(w.length, 1) for w in h.walls if w.exterior) for h in real_rooms.values()]
+    assert all(abs(x - y) < 0.4 for x, y in zip(*lengths))
 
 
 def test_a_scan_with_no_walls_is_refused_and_leaves_no_folder(tmp_path, capsys):

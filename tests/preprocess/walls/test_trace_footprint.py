@@ -55,3 +55,22 @@ def test_clean_storey_keeps_the_far_wall_of_a_sparse_room_when_the_sensor_is_kno
     with_rays = clean_storey(points, -1.3, 1.6, sensors=np.zeros((1, 3)))
     assert not (without.columns.xy[:, 0] > 7.5).any()      # the sparse far ceiling alone does not reach it
     assert (with_rays.columns.xy[:, 0] > 7.5).sum() > 20
+
+
+def test_a_room_seen_only_through_an_opening_is_left_out_when_the_sensor_is_known():
+    from dataclasses import replace
+
+    from scan2bim.walls.settings import WallSettings
+    rng = np.random.default_rng(5)
+
+    def room(x0, x1):
+        ceiling = np.c_[rng.uniform(x0, x1, 6000), rng.uniform(0, 4, 6000), np.full(6000, 2.7)]
+        walls = np.c_[np.r_[np.full(1500, x0), np.full(1500, x1)], rng.uniform(0, 4, 3000), rng.uniform(0.1, 2.6, 3000)]
+        return np.r_[ceiling, walls]
+    points = np.r_[room(0.0, 5.0), room(6.5, 11.0)]
+    sensor = np.array([[2.5, 2.0, 1.5]])
+    kept = clean_storey(points, 0.0, 2.7, sensors=sensor)
+    assert kept.columns.xy[:, 0].max() < 5.5
+    both = clean_storey(points, 0.0, 2.7, sensors=sensor, settings=replace(WallSettings(), footprint_stations=False))
+    assert both.columns.xy[:, 0].max() > 10.5
+    assert clean_storey(points, 0.0, 2.7).columns.xy[:, 0].max() > 10.5      # no sensor known: every room
