@@ -457,9 +457,37 @@ def check_numbers(docs):
     return out
 
 
+ROTATION_TOLERANCE = 1e-5
+
+
+def check_rotation(docs):
+    """The manifest's optional ``rotation`` is a rotation: its rows are orthonormal and it does not mirror."""
+    manifest = docs.get(MANIFEST)
+    rows = manifest.get("rotation") if isinstance(manifest, dict) else None
+    if not (isinstance(rows, list) and len(rows) == 3 and all(
+            isinstance(r, list) and len(r) == 3 and all(_is_number(v) for v in r) for r in rows)):
+        return []       # absent, or the schema reports its shape
+    worst = 0.0
+    for i in range(3):
+        for j in range(3):
+            dot = sum(rows[i][k] * rows[j][k] for k in range(3))
+            worst = max(worst, abs(dot - (1.0 if i == j else 0.0)))
+    det = (rows[0][0] * (rows[1][1] * rows[2][2] - rows[1][2] * rows[2][1])
+           - rows[0][1] * (rows[1][0] * rows[2][2] - rows[1][2] * rows[2][0])
+           + rows[0][2] * (rows[1][0] * rows[2][1] - rows[1][1] * rows[2][0]))
+    if worst > ROTATION_TOLERANCE or det < 0:
+        return [problem(MANIFEST, None, "/rotation",
+                        "rotation is not a rotation (rows off orthonormal by %s, determinant %s)" % (
+                            _fmt(worst), _fmt(det)),
+                        "write the 3 x 3 rotation with at least 6 decimals, or remove it if the scan was not "
+                        "levelled")]
+    return []
+
+
 def cross_check(docs):
     """Run every cross-file check on ``docs`` (file name to parsed document)."""
     out = []
-    for check in (check_numbers, check_ids, check_levels, check_walls, check_openings, check_rooms):
+    for check in (check_numbers, check_ids, check_levels, check_rotation, check_walls, check_openings,
+                  check_rooms):
         out.extend(check(docs))
     return out

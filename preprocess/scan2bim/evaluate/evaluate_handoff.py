@@ -89,6 +89,10 @@ def evaluate_handoffs(truth, result, *, settings=None):
     (1.0, 1.0, 1.0)
     """
     settings = settings or EvaluateSettings()
+    if (truth.manifest.rotation or None) != (result.manifest.rotation or None):
+        log.warning("the result was levelled (its manifest has a rotation) and the truth was not, or the other "
+                    "way round: the two are compared as they are, so a tilt of a degree shifts walls by about "
+                    "2 cm per metre of height")
     result = shift_handoff(result, truth.manifest.origin)
     level_pairs = match_levels(truth.manifest.levels, result.manifest.levels, tolerance=settings.level_tolerance)
     if not level_pairs and truth.manifest.levels and result.manifest.levels:

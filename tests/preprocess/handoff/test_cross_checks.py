@@ -110,3 +110,15 @@ def test_a_path_stays_right_past_a_feature_that_is_not_an_object():
 
 def test_missing_files_are_skipped():
     assert cross_check({"manifest.json": None, "walls.geojson": None}) == []
+
+
+@pytest.mark.parametrize("rows, bad", [
+    ([[0.6, -0.8, 0.0], [0.8, 0.6, 0.0], [0.0, 0.0, 1.0]], False),
+    ([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]], True),      # a mirror: the storeys upside down
+    ([[0.999, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], True),     # rounded to 3 decimals: a stretch
+])
+def test_a_levelling_rotation_must_be_a_rotation(rows, bad):
+    docs = sample_documents()
+    docs["manifest.json"]["rotation"] = rows
+    found = [m for f, i, m in messages(docs) if f == "manifest.json" and m.startswith("rotation")]
+    assert bool(found) == bad
