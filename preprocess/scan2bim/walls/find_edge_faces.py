@@ -75,7 +75,19 @@ def _outward(interior, n, u, offset, t0, t1, s):
     return sign if shares[sign] <= 1.0 - s.edge_outside_share else 0
 
 
-def _edge_face(k, theta, centre, t0, t1, columns, tall, interior, s):
+def _on_faces(xy, faces, s):
+    """Whether each point of ``xy`` lies within ``2 * face_band`` of a full-height face (of any direction)."""
+    on = np.zeros(len(xy), dtype=bool)
+    for f in faces:
+        if not is_full_height(f, settings=s):
+            continue
+        t = np.clip(xy @ f.along, f.t0, f.t1)
+        foot = f.offset * f.normal + np.multiply.outer(t, f.along)
+        on |= np.hypot(*(xy - foot).T) <= 2 * s.face_band
+    return on
+
+
+def _edge_face(k, theta, centre, t0, t1, columns, tall, interior, faces, s):
     """The face at the columns standing along the edge ``centre`` (``t0..t1``), or ``None``.
 
     The columns are looked for from ``edge_search / 2`` inside the edge to
@@ -92,6 +104,8 @@ def _edge_face(k, theta, centre, t0, t1, columns, tall, interior, s):
     cd, ct = (xy @ n - centre) * out, xy @ u
     near = (cd >= -s.edge_search / 2) & (cd <= s.edge_search) & (ct >= t0) & (ct <= t1)
     if near.sum() < s.edge_min_columns * (t1 - t0):
+        return None
+    if np.mean(_on_faces(xy[near], faces, s)) > 0.5:      # the columns are a wall found already (an angled one)
         return None
     depth = float(np.quantile(cd[near], s.edge_quantile))
     return Face(direction=k, angle=float(theta), offset=centre + out * depth, t0=t0, t1=t1,
@@ -118,7 +132,8 @@ def find_edge_faces(faces, directions, interior, columns, *, sensors=None, setti
         through an opening shows its ceiling only in part, so its edge is no
         wall's face.
     settings : WallSettings
-        ``edge_faces`` (off: nothing added), ``edge_min_length``,
+        ``edge_faces`` (only ``"always"`` adds faces: :func:`~scan2bim.walls.adapt_settings.adapt_settings`
+        turns the default ``"sparse"`` into it for a sparse scan), ``edge_min_length``,
         ``edge_search``, ``edge_min_columns`` (per metre), ``edge_outside``,
         ``edge_outside_share``, ``max_face_gap``,
         ``max_thickness``, ``coverage_step``, ``min_column_bins``.
@@ -139,13 +154,13 @@ def find_edge_faces(faces, directions, interior, columns, *, sensors=None, setti
     >>> cols = Columns(xy, np.full(len(y), 4), np.zeros(len(y)), np.full(len(y), 2.0), np.full(len(y), 9),
     ...                np.zeros(len(y), dtype=bool))
     >>> near_wall = Face(0, 0.0, 0.05, 0.0, 4.0, 1.0, 2.0, 0.0, 1.0, 200)    # the wall by the station was found
-    >>> found = find_edge_faces((near_wall,), (0.0,), room, cols)
+    >>> found = find_edge_faces((near_wall,), (0.0,), room, cols, settings=WallSettings(edge_faces="always"))
     >>> [(round(f.offset, 2), round(f.length, 1)) for f in found[1:]]
     [(5.99, 3.9)]
     """
     s = settings
     faces = tuple(faces)
-    if not s.edge_faces or not directions or len(columns) == 0:
+    if s.edge_faces != "always" or not directions or len(columns) == 0:
         return faces
     edge = _edge_cells(interior, _stood_in(interior, sensors))
     tall = columns.bins >= s.min_column_bins
@@ -170,7 +185,7 @@ def find_edge_faces(faces, directions, interior, columns, *, sensors=None, setti
                 centre = float(np.median(d[on][run]))
                 for t0, t1 in _uncovered(float(t[on][run].min()), float(t[on][run].max()), centre, k,
                                          faces + tuple(added), s):
-                    face = _edge_face(k, theta, centre, t0, t1, columns, tall, interior, s)
+                    face = _edge_face(k, theta, centre, t0, t1, columns, tall, interior, faces + tuple(added), s)
                     if face is not None and _uncovered(t0, t1, face.offset, k, faces + tuple(added), s):
                         added.append(face)
     if added:

@@ -104,8 +104,10 @@ class WallSettings:
                                   "most this long (m) and bridged by the wall (lintel or leaf columns).",
                                   low=0.0, high=5.0)
     # find_edge_faces
-    edge_faces: bool = setting(True, "A long straight stretch of the footprint's edge with no face on it but "
-                               "wall columns along it is a face (a far wall seen as scattered scan lines).")
+    edge_faces: str = setting("sparse", "A long straight stretch of the footprint's edge with no face on it but "
+                              "wall columns along it is a face (a far wall seen as scattered scan lines): "
+                              "\"sparse\" on scans sparser than reference_spacing, \"always\", or \"never\".",
+                              choices=("sparse", "always", "never"))
     edge_min_length: float = setting(2.0, "Shortest stretch (m) of the footprint's edge taken as a face.",
                                      low=0.1, high=50.0)
     edge_search: float = setting(0.4, "Columns within this distance (m) of the edge support it; the face "
