@@ -81,11 +81,34 @@ def _raster(u, v, shape, cell):
 
 
 def _close(mask, cells):
+    """``mask`` closed by a square of ``2 cells + 1`` (``cells`` 3x3 steps), its edges carried on beyond it.
+
+    A square's dilation and erosion are separable running maxima and minima: the same as ``cells``
+    iterations of a 3x3 closing, at a cost that does not grow with ``cells``.
+    """
     if cells <= 0:
         return mask
-    padded = np.pad(mask, cells + 1, mode="edge")
-    closed = ndimage.binary_closing(padded, structure=np.ones((3, 3), bool), iterations=cells)
+    padded = np.pad(mask, cells + 1, mode="edge").view(np.uint8)
+    size = 2 * cells + 1
+    grown = ndimage.maximum_filter(padded, size=size, mode="constant", cval=0)
+    closed = ndimage.minimum_filter(grown, size=size, mode="constant", cval=0).view(bool)
     return closed[cells + 1:-cells - 1, cells + 1:-cells - 1]
+
+
+def _open(mask, cells):
+    """``mask`` opened by a square of ``2 cells + 1`` (patches narrower than that go)."""
+    if cells <= 0:
+        return mask
+    size = 2 * cells + 1
+    shrunk = ndimage.minimum_filter(mask.view(np.uint8), size=size, mode="constant", cval=0)
+    return ndimage.maximum_filter(shrunk, size=size, mode="constant", cval=0).view(bool)
+
+
+def _enclosed(mask):
+    """The cells off ``mask`` that ``mask`` surrounds (not connected to the raster's border)."""
+    labels, _ = ndimage.label(~mask)
+    border = np.unique(np.concatenate([labels[0], labels[-1], labels[:, 0], labels[:, -1]]))
+    return (labels > 0) & ~np.isin(labels, border)
 
 
 def _close_sparse(solid, counts, settings):
@@ -112,6 +135,34 @@ def _close_sparse(solid, counts, settings):
     out = _close(solid, settings.closing_cells)
     for r in np.unique(times[times > settings.closing_cells]):
         out |= _close(solid, int(r)) & (times == r)
+    return out
+
+
+def _seen_through(views, shape, settings):
+    """Cells where a station's rays toward the wall returned nothing: it looked through an opening there.
+
+    Each of ``views`` (one station's rays at the wall, :class:`~.trace_rays.WallRays`) is rasterised and
+    closed as its spacing asks; the cells it leaves empty where its rays surround them, in patches at least
+    ``2 max_closing`` wide (not the gaps of sparse scanning), are open: its rays went out into nothing (the
+    sky through a window).
+    A station whose rays lie farther apart than that on the wall says nothing.
+    """
+    cell = settings.cell
+    out = np.zeros(shape, dtype=bool)
+    size = max(1, int(math.ceil(settings.max_closing / cell)))
+    block = max(1, int(round(settings.spacing_block / cell)))
+    for u, v in views:
+        inside = (u >= 0) & (u <= shape[0] * cell) & (v >= 0) & (v <= shape[1] * cell)
+        counts = _raster(u[inside], v[inside], shape, cell)
+        nb = (-(-shape[0] // block), -(-shape[1] // block))
+        padded = np.zeros((nb[0] * block, nb[1] * block), dtype=np.int64)
+        padded[:shape[0], :shape[1]] = counts
+        n = padded.reshape(nb[0], block, nb[1], block).sum(axis=(1, 3))
+        if not (n > 0).any() or np.median(settings.spacing_block / np.sqrt(n[n > 0])) > 2.0 * settings.max_closing:
+            continue
+        looked = _close_sparse(counts > 0, counts, settings)
+        # only gaps its rays surround: beyond the scanner's range (or its view) nothing returns either
+        out |= _open(_enclosed(looked), size)
     return out
 
 
@@ -164,13 +215,17 @@ def find_holes(near, rays, frame, *, settings):
     su, sv = rays.shadow_u, rays.shadow_v
     inside = (su >= 0) & (su <= frame.length) & (sv >= 0) & (sv <= frame.height)
     shadows = _raster(su[inside], sv[inside], shape, cell)
-    hidden = _close_sparse(shadows > 0, shadows, settings) & (through == 0) & (entries == 0)
+    # hidden from every station that looked: a station's rays that went out through a cell and returned
+    # nothing saw it open, whatever hid it from the others
+    hidden = (_close_sparse(shadows > 0, shadows, settings) & (through == 0) & (entries == 0)
+              & ~_seen_through(rays.views, shape, settings))
     open_cells = ~solid
     holes = []
     grow = int(math.ceil(settings.seed_gap / cell))
     seeds = ((through > 0) | (entries > 0)) & open_cells
     if grow > 0 and seeds.any():
-        seeds = ndimage.binary_dilation(seeds, structure=np.ones((3, 3), bool), iterations=grow) & open_cells
+        seeds = ndimage.maximum_filter(seeds.view(np.uint8), size=2 * grow + 1, mode="constant",
+                                       cval=0).view(bool) & open_cells
     reach = int(math.ceil(settings.hole_reach / cell))
     if reach > 0 and seeds.any():
         seeds = ndimage.binary_dilation(seeds, iterations=reach, mask=open_cells & ~hidden)

@@ -48,6 +48,10 @@ class WallRays:
     shadow_v: np.ndarray
     entry_u: np.ndarray = field(default_factory=lambda: np.zeros(0))  #: where rays to points inside the wall's
     entry_v: np.ndarray = field(default_factory=lambda: np.zeros(0))  #: thickness crossed its near face
+    #: per station that sent rays into an opening of the wall: (u, v) where each of its rays toward the wall met
+    #: the wall's plane, whatever it hit (the face, a point beyond, in front or on another wall); cells without
+    #: any are where its rays went out and returned nothing (the sky through a window): seen, not hidden
+    views: tuple = ()
 
 
 def estimate_sensors(points, station, *, floor, settings):
@@ -169,6 +173,7 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0):
     frames give empty arrays.
     """
     out = [([], [], [], [], [], []) for _ in frames]
+    views = [[] for _ in frames]
     if len(points) == 0 or not len(frames):
         return [WallRays(*(np.zeros(0),) * 6) for _ in frames]
     stride = max(1, int(math.ceil(len(points) / settings.ray_points)))
@@ -201,6 +206,7 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0):
             az_a, az_b = math.atan2(a[1], a[0]), math.atan2(b[1], b[0])
             delta = (az_b - az_a + math.pi) % (2 * math.pi) - math.pi
             lo = az_a if delta > 0 else az_b
+            chunks, into = [], 0
             for i0, i1 in _wedges(az, lo, abs(delta)):
                 if i1 <= i0:
                     continue
@@ -215,6 +221,8 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0):
                 front = ((depth > f.half + settings.shadow_gap) & (depth < f.half + settings.shadow_reach)
                          & (dn * sign < 0))
                 pick = beyond | front | entered
+                chunks.append((r, dn))
+                into += int(np.count_nonzero(beyond | entered))
                 if not pick.any():
                     continue
                 r, dn, entered, beyond = r[pick], dn[pick], entered[pick], beyond[pick]
@@ -231,4 +239,18 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0):
                 out[k][3].append(v[keep & ~beyond & ~entered])
                 out[k][4].append(u[keep & entered])
                 out[k][5].append(v[keep & entered])
-    return [WallRays(*(np.concatenate(x) if x else np.zeros(0) for x in parts)) for parts in out]
+            if into >= settings.min_through_rays:        # this station looked into an opening of the wall
+                seen = [_view(r, dn, n_s, u_s, sensor[2], f, extend) for r, dn in chunks]
+                views[k].append(tuple(np.concatenate(x) for x in zip(*seen)))
+    return [WallRays(*(np.concatenate(x) if x else np.zeros(0) for x in parts), views=tuple(seen))
+            for parts, seen in zip(out, views)]
+
+
+def _view(rel, dn, n_s, u_s, z_s, frame, extend):
+    """Where the rays ``rel`` (from a sensor at ``n_s``, ``u_s``, height ``z_s``) toward ``frame``'s wall met its plane."""
+    toward = dn * math.copysign(1.0, n_s) < 0
+    r, t = rel[toward], -n_s / dn[toward]
+    u = u_s + t * (r[:, :2] @ frame.direction)
+    v = z_s + t * r[:, 2] - frame.floor
+    keep = (u >= -extend) & (u <= frame.length + extend) & (v >= 0.0) & (v <= frame.height)
+    return u[keep], v[keep]
