@@ -75,9 +75,7 @@ def face_masks(near, frame, *, settings):
 def _raster(u, v, shape, cell):
     i = np.clip((u / cell).astype(np.int64), 0, shape[0] - 1)
     j = np.clip((v / cell).astype(np.int64), 0, shape[1] - 1)
-    out = np.zeros(shape, dtype=np.int64)
-    np.add.at(out, (i, j), 1)
-    return out
+    return np.bincount(i * shape[1] + j, minlength=shape[0] * shape[1]).reshape(shape)
 
 
 def _close(mask, cells):
@@ -93,6 +91,11 @@ def _close(mask, cells):
     grown = ndimage.maximum_filter(padded, size=size, mode="constant", cval=0)
     closed = ndimage.minimum_filter(grown, size=size, mode="constant", cval=0).view(bool)
     return closed[cells + 1:-cells - 1, cells + 1:-cells - 1]
+
+
+def _grow(mask, cells):
+    """``mask`` dilated by a square of ``2 cells + 1`` (``cells`` 3x3 steps, nothing beyond the raster)."""
+    return ndimage.maximum_filter(mask.view(np.uint8), size=2 * cells + 1, mode="constant", cval=0).view(bool)
 
 
 def _open(mask, cells):
@@ -142,25 +145,28 @@ def _seen_through(views, shape, settings):
     """Cells where a station's rays toward the wall returned nothing: it looked through an opening there.
 
     Each of ``views`` (one station's rays at the wall, :class:`~.trace_rays.WallRays`) is rasterised and
-    closed as its spacing asks; the cells it leaves empty where its rays surround them, in patches at least
-    ``2 max_closing`` wide (not the gaps of sparse scanning), are open: its rays went out into nothing (the
-    sky through a window).
-    A station whose rays lie farther apart than that on the wall says nothing.
+    closed as its median spacing asks (see :func:`_close_sparse`); the cells it leaves empty where its
+    rays surround them, in patches at least ``2 max_closing`` wide (not the gaps of sparse scanning), are
+    open: its rays went out into nothing (the sky through a window). A station whose rays lie farther
+    apart than that on the wall says nothing.
     """
     cell = settings.cell
     out = np.zeros(shape, dtype=bool)
     size = max(1, int(math.ceil(settings.max_closing / cell)))
     block = max(1, int(round(settings.spacing_block / cell)))
+    nb = (-(-shape[0] // block), -(-shape[1] // block))
     for u, v in views:
         inside = (u >= 0) & (u <= shape[0] * cell) & (v >= 0) & (v <= shape[1] * cell)
         counts = _raster(u[inside], v[inside], shape, cell)
-        nb = (-(-shape[0] // block), -(-shape[1] // block))
         padded = np.zeros((nb[0] * block, nb[1] * block), dtype=np.int64)
         padded[:shape[0], :shape[1]] = counts
         n = padded.reshape(nb[0], block, nb[1], block).sum(axis=(1, 3))
-        if not (n > 0).any() or np.median(settings.spacing_block / np.sqrt(n[n > 0])) > 2.0 * settings.max_closing:
+        if not (n > 0).any():
             continue
-        looked = _close_sparse(counts > 0, counts, settings)
+        spacing = float(np.median(block / np.sqrt(n[n > 0])))       # in cells
+        if spacing * cell > 2.0 * settings.max_closing:
+            continue
+        looked = _close(counts > 0, max(settings.closing_cells, int(math.ceil(spacing / 2.0))))
         # only gaps its rays surround: beyond the scanner's range (or its view) nothing returns either
         out |= _open(_enclosed(looked), size)
     return out
@@ -215,19 +221,19 @@ def find_holes(near, rays, frame, *, settings):
     su, sv = rays.shadow_u, rays.shadow_v
     inside = (su >= 0) & (su <= frame.length) & (sv >= 0) & (sv <= frame.height)
     shadows = _raster(su[inside], sv[inside], shape, cell)
-    # hidden from every station that looked: a station's rays that went out through a cell and returned
-    # nothing saw it open, whatever hid it from the others
-    hidden = (_close_sparse(shadows > 0, shadows, settings) & (through == 0) & (entries == 0)
-              & ~_seen_through(rays.views, shape, settings))
+    hidden = _close_sparse(shadows > 0, shadows, settings) & (through == 0) & (entries == 0)
     open_cells = ~solid
     holes = []
     grow = int(math.ceil(settings.seed_gap / cell))
     seeds = ((through > 0) | (entries > 0)) & open_cells
     if grow > 0 and seeds.any():
-        seeds = ndimage.maximum_filter(seeds.view(np.uint8), size=2 * grow + 1, mode="constant",
-                                       cval=0).view(bool) & open_cells
+        seeds = _grow(seeds, grow) & open_cells
     reach = int(math.ceil(settings.hole_reach / cell))
     if reach > 0 and seeds.any():
+        # hidden from every station that looked: a station's rays that went out through a cell and returned
+        # nothing saw it open, whatever hid it from the others (asked only where a hole could grow into it)
+        if rays.views and (hidden & open_cells & _grow(seeds, reach)).any():
+            hidden &= ~_seen_through(rays.views, shape, settings)
         seeds = ndimage.binary_dilation(seeds, iterations=reach, mask=open_cells & ~hidden)
     labels, count = ndimage.label(seeds)
     for k, sl in enumerate(ndimage.find_objects(labels), start=1):
