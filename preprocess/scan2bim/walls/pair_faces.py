@@ -207,7 +207,7 @@ def pair_faces(faces, free, interior, *, columns=None, ceiling_seen=None, settin
         if len(group) > 1:
             walls.append(_paired_wall([faces[g] for g in group if role.get(g) == +1],
                                       [faces[g] for g in group if role.get(g) == -1], interior, s))
-        elif group[0] not in furniture:
+        elif group[0] not in furniture and not _wardrobe(group[0], faces, interior, s):
             wall = _single_face_wall(faces[group[0]], free, interior, columns, s)
             if wall is not None:
                 walls.append(wall)
@@ -281,6 +281,28 @@ def reveal_depth(face, body, columns, *, settings=WallSettings()):
     if behind.sum() < s.min_reveal_columns:
         return None
     return float(np.quantile(e[behind], 1.0 - s.reveal_share))
+
+
+def _wardrobe(i, faces, interior, s):
+    """Whether the lone face ``faces[i]`` is the front of tall furniture against an outer wall: a longer
+    parallel face with the outside behind it runs within ``furniture_depth`` of it, along most of its length.
+
+    A wall seen from one side only, that close to the building's outer wall
+    and parallel to it, would be a room too narrow to stand in: it is a
+    cupboard or a bookcase reaching the ceiling.
+    """
+    a = faces[i]
+    for b in faces:
+        gap = b.offset - a.offset
+        if b is a or b.direction != a.direction or b.length < a.length:
+            continue
+        if not (s.min_thickness <= abs(gap) <= s.furniture_depth) or _overlap(a, b) < 0.8 * a.length:
+            continue
+        ts = _samples(max(a.t0, b.t0), min(a.t1, b.t1), s.coverage_step)
+        beyond = b.offset + np.sign(gap) * (s.exterior_thickness + s.free_probe)
+        if 1.0 - _share(interior, b, beyond, ts, outside=False) > 0.5:
+            return True
+    return False
 
 
 def _single_face_wall(face, free, interior, columns, s):

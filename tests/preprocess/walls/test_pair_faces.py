@@ -113,3 +113,17 @@ def test_a_short_face_with_no_coplanar_face_beside_it_is_still_a_face():
     faces, ceiling, inside = _leaf_case()
     (wall,) = pair_faces(faces[1:], ceiling, inside, ceiling_seen=ceiling)
     assert wall.width == pytest.approx(0.15)
+
+
+@pytest.mark.parametrize("front, is_wall", [(4.65, False), (4.3, False), (3.0, True)])
+def test_a_bookcase_to_the_ceiling_before_an_outer_wall_is_no_wall_but_a_partition_further_in_is(front, is_wall):
+    from scan2bim.walls.find_wall_planes import Face
+    from scan2bim.walls.plan_raster import Raster
+    inside = Raster(0.0, 0.0, 0.1, np.zeros((100, 100), dtype=bool))
+    inside.values[:50, :] = True                     # the building lies at x < 5
+    free = Raster(0.0, 0.0, 0.05, np.zeros((200, 200), dtype=bool))
+    free.values[:98, :] = True                       # the ceiling is seen above the bookcase, up to the wall
+    wall = Face(0, 0.0, 5.0, 0.0, 5.0, 1.0, 2.6, 0.05, 1.0, 250)
+    tall = Face(0, 0.0, front, 1.0, 2.5, 1.0, 2.6, 0.05, 1.0, 75)      # reaches the ceiling, seen from one side
+    walls = pair_faces([tall, wall], free, inside, ceiling_seen=free)
+    assert [w.exterior for w in walls] == ([False, True] if is_wall else [True])
