@@ -269,8 +269,9 @@ def reveal_depth(face, body, columns, *, settings=WallSettings()):
     """How deep behind ``face`` (on the ``body`` side, +1 or -1 along its normal) the reveals reach, or None.
 
     The columns seen behind a wall's inside face, within ``max_thickness``
-    and the face's length, are the sides and sills of its openings; the
-    deepest of them (all but the ``reveal_share`` deepest) is the outside face.
+    and the face's length, are the sides and sills of its openings, up to the
+    first break of ``reveal_gap`` in depth; the deepest of them (all but the
+    ``reveal_share`` deepest) is the outside face.
     """
     s = settings
     if columns is None or len(columns) == 0:
@@ -280,7 +281,15 @@ def reveal_depth(face, body, columns, *, settings=WallSettings()):
     behind = (e > 2 * s.face_band) & (e <= s.max_thickness) & (t >= face.t0) & (t <= face.t1)
     if behind.sum() < s.min_reveal_columns:
         return None
-    return float(np.quantile(e[behind], 1.0 - s.reveal_share))
+    # A reveal runs without a break from the inside face to the outside one: columns beyond a gap in depth are
+    # things seen through the opening, not the wall.
+    depth = np.sort(e[behind])
+    gaps = np.flatnonzero(np.diff(np.r_[2 * s.face_band, depth]) > s.reveal_gap)
+    if len(gaps):
+        depth = depth[:gaps[0]]
+    if len(depth) < s.min_reveal_columns:
+        return None
+    return float(np.quantile(depth, 1.0 - s.reveal_share))
 
 
 def _wardrobe(i, faces, interior, s):

@@ -164,6 +164,8 @@ class WallSettings:
     reveal_share: float = setting(0.0, "Where an exterior wall's outside face was not scanned, its thickness "
                                   "is the depth reached by this top share of the columns seen behind its "
                                   "inside face (window and door reveals).", low=0.0, high=0.5)
+    reveal_gap: float = setting(0.08, "... the reveals end at the first break this deep (m) between the columns "
+                                "behind the face (beyond it: things seen through the opening).", low=0.0, high=1.0)
     min_reveal_columns: int = setting(20, "Fewest columns behind an exterior wall's inside face needed to "
                                       "measure its thickness from the reveals.", low=1, high=10000)
     min_single_length: float = setting(1.0, "An inside wall seen from one side only must be at least this long "

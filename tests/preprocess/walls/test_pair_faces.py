@@ -127,3 +127,17 @@ def test_a_bookcase_to_the_ceiling_before_an_outer_wall_is_no_wall_but_a_partiti
     tall = Face(0, 0.0, front, 1.0, 2.5, 1.0, 2.6, 0.05, 1.0, 75)      # reaches the ceiling, seen from one side
     walls = pair_faces([tall, wall], free, inside, ceiling_seen=free)
     assert [w.exterior for w in walls] == ([False, True] if is_wall else [True])
+
+
+def test_things_seen_through_an_opening_beyond_the_reveals_do_not_deepen_the_wall():
+    from scan2bim.walls.clean_storey import Columns
+    from scan2bim.walls.find_wall_planes import Face
+    from scan2bim.walls.pair_faces import reveal_depth
+    rng = np.random.default_rng(6)
+    face = Face(0, 0.0, 5.0, 0.0, 4.0, 1.0, 2.6, 0.05, 1.0, 200)
+    jambs = np.c_[rng.uniform(5.04, 5.30, 60), np.repeat([1.0, 2.2], 30)]            # 0.30 m deep reveals
+    clutter = np.c_[rng.uniform(5.45, 5.55, 30), rng.uniform(1.0, 2.2, 30)]          # a chair outside, 0.5 m out
+    xy = np.r_[jambs, clutter]
+    n = len(xy)
+    cols = Columns(xy, np.full(n, 5), np.zeros(n), np.full(n, 2.0), np.full(n, 9), np.zeros(n, dtype=bool))
+    assert reveal_depth(face, +1.0, cols) == pytest.approx(0.30, abs=0.02)
