@@ -4,7 +4,11 @@
    hand-off: seconds per million input points (target < 1 on 2 cores).
 2. The peak memory of that run per input point (target < 200 bytes).
 3. A 100 million point LAS file, made by tiling the large scan side by side and
-   written in chunks: the run's peak memory (target <= 8 GB).
+   written in chunks: the run's peak memory (target <= 8 GB). Each copy's
+   stations get their own ``point_source_id``, as in one scan of a bigger
+   building where every station sees its own part: copies sharing stations
+   would put each station's sensor in one copy and trace its rays through
+   all the others.
 
 Each run is a separate ``scan2bim run --profile`` process, so that its peak
 memory (the child's maximum resident set) is its own.
@@ -15,6 +19,9 @@ import time
 from pathlib import Path
 
 HELP = "measure the speed and memory of `scan2bim run` on the large preset and a 100 M point LAS file"
+
+#: The tiled file's generating software: a file tiled otherwise (stations shared by the copies) is tiled anew.
+TILED_BY = "scan2bim benchmark tiles 2"
 
 
 def add_arguments(parser):
@@ -55,8 +62,21 @@ def _points_in(path):
         return int(f.header.point_count)
 
 
+def _tiled_by(path):
+    import laspy
+    with laspy.open(path) as f:
+        return f.header.generating_software
+
+
 def tile_las(source, target, *, points, chunk=2_000_000):
-    """Write ``target``: copies of ``source`` side by side (x shifted) until ``points`` points, in chunks."""
+    """Write ``target``: copies of ``source`` side by side (x shifted) until ``points`` points, in chunks.
+
+    Copy ``k`` has the point source ids (stations) of ``source`` plus ``k``
+    times their count, so that no two copies share a station. The file is
+    written beside ``target`` and renamed into place. Returns the points written.
+    """
+    import os
+
     import laspy
     import numpy as np
 
@@ -64,12 +84,18 @@ def tile_las(source, target, *, points, chunk=2_000_000):
         header = f.header
         span = float(header.maxs[0] - header.mins[0]) + 5.0
         total = int(header.point_count)
+        stations = 1 + max(int(np.max(pts.point_source_id)) for pts in f.chunk_iterator(chunk))
     copies = int(np.ceil(points / total))
+    if copies * stations > 1 << 16:
+        raise ValueError("%d copies of %s's %d stations do not fit the 16-bit point source id; ask for fewer "
+                         "points" % (copies, source, stations))
     out_header = laspy.LasHeader(point_format=header.point_format, version=header.version)
     out_header.scales = header.scales
     out_header.offsets = header.offsets
+    out_header.generating_software = TILED_BY
+    partial = Path(target).with_name(Path(target).name + ".partial")
     written = 0
-    with laspy.open(target, mode="w", header=out_header) as writer:
+    with laspy.open(partial, mode="w", header=out_header) as writer:
         for k in range(copies):
             with laspy.open(source) as f:
                 for pts in f.chunk_iterator(chunk):
@@ -79,8 +105,10 @@ def tile_las(source, target, *, points, chunk=2_000_000):
                     if len(pts) > left:
                         pts = pts[:left]
                     pts.x = np.asarray(pts.x) + k * span
+                    pts.point_source_id = np.asarray(pts.point_source_id) + np.uint16(k * stations)
                     writer.write_points(pts)
                     written += len(pts)
+    os.replace(partial, target)  # a run still reading the old file keeps it
     return written
 
 
@@ -101,7 +129,7 @@ def run(args):
     if args.skip_tiled:
         return 0
     tiled = work / "tiled.las"
-    if not tiled.is_file() or _points_in(tiled) != int(args.points):
+    if not tiled.is_file() or _points_in(tiled) != int(args.points) or _tiled_by(tiled) != TILED_BY:
         print("writing %d points to %s in chunks ..." % (int(args.points), tiled), flush=True)
         tile_las(cloud, tiled, points=args.points)
     m = _points_in(tiled)
