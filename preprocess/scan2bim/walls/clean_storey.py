@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import ndimage
 
-from .plan_raster import Raster, count_points, grid_for, grid_over
+from .plan_raster import Raster, count_points, grid_for, grid_over, labels_under
 from .trace_footprint import trace_footprint
 from .settings import WallSettings
 
@@ -64,19 +64,6 @@ def _disk(radius_cells):
     return xx * xx + yy * yy <= r * r + 1e-9
 
 
-def _stood_under(labels, grid, sensors):
-    """Labels of the parts of ``labels`` (on ``grid``) a known sensor stands in; ``None`` when none is known."""
-    if sensors is None:
-        return None
-    sensors = np.asarray(sensors, dtype=np.float64).reshape(-1, 3)
-    sensors = sensors[np.isfinite(sensors).all(axis=1)]
-    if not len(sensors):
-        return None
-    i, j, on = grid.index(sensors[:, :2])
-    held = np.unique(labels[i[on], j[on]])
-    return held[held > 0]
-
-
 def _footprint(ceiling_xy, grid, settings, sensors=None):
     """The storey's inside: cells under seen ceiling (or swept by rays to it), gaps closed and holes filled."""
     if len(ceiling_xy) == 0:
@@ -92,7 +79,7 @@ def _footprint(ceiling_xy, grid, settings, sensors=None):
     if count > 1:   # specks of "ceiling" seen outside (through windows) are not the building
         areas = np.bincount(labels.ravel())[1:] * grid.cell ** 2
         big = np.flatnonzero(areas >= settings.min_ceiling_area) + 1
-        stood = _stood_under(labels, grid, sensors) if settings.footprint_stations else None
+        stood = labels_under(labels, grid, sensors) if settings.footprint_stations else None
         if stood is not None and len(stood):
             big = np.intersect1d(big, stood)
             if len(big) < count:

@@ -17,6 +17,7 @@ from scipy import ndimage
 
 from .drop_furniture import is_full_height
 from .find_wall_planes import Face, _runs
+from .plan_raster import labels_under
 from .settings import WallSettings
 
 log = logging.getLogger(__name__)
@@ -24,16 +25,9 @@ log = logging.getLogger(__name__)
 
 def _stood_in(interior, sensors):
     """``interior`` cut to its parts (connected regions) that hold a sensor; all of it when none is known."""
-    if sensors is None:
-        return interior.values.astype(bool)
-    sensors = np.asarray(sensors, dtype=np.float64).reshape(-1, 3)
-    sensors = sensors[np.isfinite(sensors).all(axis=1)]
-    if not len(sensors):
-        return interior.values.astype(bool)
     labels, _ = ndimage.label(interior.values)
-    i, j, on = interior.index(sensors[:, :2])
-    held = np.unique(labels[i[on], j[on]])
-    return np.isin(labels, held[held > 0])
+    held = labels_under(labels, interior, sensors)
+    return interior.values.astype(bool) if held is None else np.isin(labels, held)
 
 
 def _edge_cells(interior, values):

@@ -89,3 +89,26 @@ def count_points(xy, like, *, weights=None):
     flat = np.bincount(i[inside] * ny + j[inside], weights=None if weights is None else np.asarray(weights)[inside],
                        minlength=nx * ny)
     return Raster(like.x0, like.y0, like.cell, flat.reshape(nx, ny).astype(np.int32))
+
+
+def labels_under(labels, grid, sensors):
+    """The labels (of ``ndimage.label`` on ``grid``) of the regions holding a known sensor; ``None`` if none is known.
+
+    ``sensors`` is ``(s, 3)`` local positions, rows of NaN for unknown stations.
+
+    >>> g = grid_over((0.0, 0.0), (2.0, 1.0), 0.5)
+    >>> labels = np.array([[1, 1, 0], [1, 1, 0], [0, 0, 0], [2, 2, 0], [2, 2, 0]])
+    >>> labels_under(labels, g, np.array([[2.1, 0.2, 1.5], [np.nan] * 3])).tolist()
+    [2]
+    >>> labels_under(labels, g, None) is None
+    True
+    """
+    if sensors is None:
+        return None
+    sensors = np.asarray(sensors, dtype=np.float64).reshape(-1, 3)
+    sensors = sensors[np.isfinite(sensors).all(axis=1)]
+    if not len(sensors):
+        return None
+    i, j, on = grid.index(sensors[:, :2])
+    held = np.unique(labels[i[on], j[on]])
+    return held[held > 0]
