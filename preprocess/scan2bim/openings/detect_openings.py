@@ -25,6 +25,8 @@ pieces mean the wall was fragmented: the pair is logged and returned in
 """
 import logging
 import math
+from concurrent.futures import ThreadPoolExecutor
+from contextlib import nullcontext
 from dataclasses import dataclass
 
 import numpy as np
@@ -152,11 +154,11 @@ def _near_fitted(points, index, frame, settings):
     """
     wide = project_to_wall(points, frame, index=index,
                            reach=frame.half + settings.swing_reach + 2.0 * settings.face_search)
-    band = np.abs(wide.n) <= frame.half + settings.face_search
+    band = np.flatnonzero(np.abs(wide.n) <= frame.half + settings.face_search)
     fit = fit_faces(WallPoints(wide.u[band], wide.n[band], wide.v[band], wide.rows[band]), frame,
                     settings=settings)
     n = wide.n - float((fit.start - frame.start) @ frame.normal)
-    keep = np.abs(n) <= fit.half + settings.swing_reach
+    keep = np.flatnonzero(np.abs(n) <= fit.half + settings.swing_reach)
     return fit, WallPoints(wide.u[keep], n[keep], wide.v[keep], wide.rows[keep])
 
 
@@ -199,8 +201,8 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
     return sorted(kept, key=lambda f: f.u0)
 
 
-def _sensors(storey_points, storey_station, station, sensors, floor, settings):
-    """Known sensor positions, with the unknown ones estimated from the storey's points."""
+def _sensors(points, rows, station, sensors, floor, settings):
+    """Known sensor positions, with the unknown ones estimated from the storey's points (``rows``, or all)."""
     count = int(np.max(station)) + 1 if station is not None and len(station) else 1
     out = np.full((count, 3), np.nan)
     if sensors is not None:
@@ -208,7 +210,7 @@ def _sensors(storey_points, storey_station, station, sensors, floor, settings):
         out[:len(known)] = known
     unknown = ~np.isfinite(out).all(axis=1)
     if unknown.any():
-        estimated = estimate_sensors(storey_points, storey_station, floor=floor, settings=settings)
+        estimated = estimate_sensors(points, station, floor=floor, settings=settings, rows=rows)
         fill = np.flatnonzero(unknown[:len(estimated)])
         out[fill] = estimated[fill]
         log.info("sensor positions of %d station(s) estimated from their points", len(fill))
@@ -237,6 +239,9 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
         The first window and door numbers (ids ``N<k>`` and ``D<k>``), so that
         several storeys get unique ids.
 
+    Walls, and the stations tracing their rays, are handled ``threads`` at a time (the
+    same results in the same order).
+
     An empty cloud or a storey without walls gives no openings.
     """
     mine = [w for w in walls if w.level == storey.name and w.length > 0]
@@ -245,19 +250,22 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
     frames = [wall_frame(w, floor=storey.floor) for w in mine]
     top = max(f.floor + f.height for f in frames)
     in_storey = (points[:, 2] >= storey.floor - settings.face_outside) & (points[:, 2] <= top + settings.face_outside)
-    every = bool(in_storey.all())      # one storey: its points are all the points, no copy
-    storey_points = points if every else points[in_storey]
-    storey_station = None if station is None else np.asarray(station) if every else np.asarray(station)[in_storey]
-    sensors = _sensors(storey_points, storey_station, station, sensors, storey.floor, settings)
-    index = PlanIndex(storey_points, cell=settings.index_cell)
-    # the faces where the points are: openings are measured in these frames, placed on the walls' own lines
-    fitted, nears = zip(*(_near_fitted(storey_points, index, f, settings) for f in frames))
-    crossings = trace_rays(points, fitted, station=station, sensors=sensors, settings=settings,
-                           extend=settings.max_fragment_gap)
+    # the storey's rows of the points (None: all of them), indexed without a copy
+    rows = None if in_storey.all() else np.flatnonzero(in_storey)
+    sensors = _sensors(points, rows, station, sensors, storey.floor, settings)
+    index = PlanIndex(points, cell=settings.index_cell, rows=rows)
+    with ThreadPoolExecutor(max_workers=settings.threads) if settings.threads > 1 else nullcontext() as pool:
+        each = pool.map if pool is not None else map
+        # the faces where the points are: openings are measured in these frames, placed on the walls' own lines
+        fitted, nears = zip(*each(lambda f: _near_fitted(points, index, f, settings), frames))
+        crossings = trace_rays(points, fitted, station=station, sensors=sensors, settings=settings,
+                               extend=settings.max_fragment_gap, pool=pool)
+        found = list(each(lambda w: _wall_openings(*w, mine, station, sensors, settings),
+                          zip(nears, fitted, crossings)))
     windows, doors, reveals = [], [], []
     window_no, door_no = first_ids
-    for frame, fit, near, crossing in zip(frames, fitted, nears, crossings):
-        for f in _wall_openings(near, fit, crossing, mine, storey_station, sensors, settings):
+    for frame, fit, openings in zip(frames, fitted, found):
+        for f in openings:
             position = frame.plan_point((f.u0 + f.u1) / 2.0)
             if f.kind == DOOR:
                 doors.append(Opening("D%d" % door_no, DOOR, frame.wall_id, storey.name, position, f.u1 - f.u0,

@@ -70,8 +70,8 @@ def _leaves(near, frame, sign, settings):
     plan = np.column_stack([near.u[rows], depth[rows]])
     # group the points in plan: connected cells of leaf_eps holding at least leaf_cell_points each
     ij = np.floor((plan - plan.min(axis=0)) / settings.leaf_eps).astype(np.int64)
-    counts = np.zeros(tuple(ij.max(axis=0) + 1), dtype=np.int64)
-    np.add.at(counts, (ij[:, 0], ij[:, 1]), 1)
+    size = tuple(int(x) for x in ij.max(axis=0) + 1)
+    counts = np.bincount(ij[:, 0] * size[1] + ij[:, 1], minlength=size[0] * size[1]).reshape(size)
     grid, _ = ndimage.label(counts >= settings.leaf_cell_points, structure=np.ones((3, 3), bool))
     labels = grid[ij[:, 0], ij[:, 1]]
     ahead = np.flatnonzero(out)                       # the leaves' columns are looked for among these only

@@ -63,26 +63,31 @@ def wall_frame(wall, *, floor):
 
 
 class PlanIndex:
-    """Rows of ``points`` sorted by plan cell (``cell`` metres), to gather the points near a rectangle fast."""
+    """Rows of ``points`` sorted by plan cell (``cell`` metres), to gather the points near a rectangle fast.
 
-    def __init__(self, points, *, cell):
+    ``rows`` (optional, increasing) indexes only those rows, without copying the points.
+    """
+
+    def __init__(self, points, *, cell, rows=None):
         self.points = points
         self.cell = float(cell)
-        if len(points) == 0:
+        if len(points) == 0 or (rows is not None and len(rows) == 0):
             self.lo = np.zeros(2)
             self.shape = (0, 0)
             self.order = np.zeros(0, dtype=np.int64)
             self.starts = np.zeros(1, dtype=np.int64)
             self.sorted_xy, self.sorted_z = np.zeros((0, 2)), np.zeros(0)
             return
-        self.lo = np.array([points[:, 0].min(), points[:, 1].min()])    # column by column: no strided reduction
-        i, j = (self._cells(points[:, k], self.lo[k]) for k in (0, 1))
+        x, y = (points[:, k] if rows is None else points[rows, k] for k in (0, 1))
+        self.lo = np.array([x.min(), y.min()])    # column by column: no strided reduction
+        i, j = self._cells(x, self.lo[0]), self._cells(y, self.lo[1])
         self.shape = (int(i.max()) + 1, int(j.max()) + 1)
-        key = i * self.shape[1] + j
         count = self.shape[0] * self.shape[1]
+        key = i.astype(np.int64) * self.shape[1] + j if count > 2 ** 31 - 1 else i * self.shape[1] + j
         # a stable sort of small keys is a radix sort (their order within a cell is kept)
-        self.order = np.argsort(key.astype(np.min_scalar_type(count - 1)), kind="stable")
+        order = np.argsort(key.astype(np.min_scalar_type(count - 1)), kind="stable")
         self.starts = np.r_[0, np.cumsum(np.bincount(key, minlength=count))]
+        self.order = order if rows is None else np.asarray(rows)[order]
         # cell by cell (a wall's points are a few contiguous slices), plan and height apart (no strided copies)
         self.sorted_xy = points[:, :2][self.order]
         self.sorted_z = points[:, 2][self.order]
@@ -91,7 +96,7 @@ class PlanIndex:
         """The cell numbers of coordinates ``x`` (at least ``lo``): floor((x - lo) / cell), one pass each."""
         x = x - lo
         x /= self.cell
-        return x.astype(np.int64)           # x >= 0: truncation is the floor
+        return x.astype(np.int32 if x.max() < 2 ** 31 - 1 else np.int64)    # x >= 0: truncation is the floor
 
     def rows_near_segment(self, a, b, reach):
         """Rows of the points in the cells within ``reach`` (plus half a cell's diagonal) of the segment a-b."""
@@ -150,9 +155,12 @@ def project_to_wall(points, frame, *, index, reach):
     else:
         rows = index.rows_near_segment(frame.start, frame.start + frame.direction * frame.length, reach)
         xy, z = points[rows, :2], points[rows, 2]
-    rel = xy - frame.start
-    u = rel @ frame.direction
-    n = rel @ frame.normal
+    # (xy - start) @ axis as xy @ axis - start @ axis: no temporary copy of the points
+    u = xy @ frame.direction
+    u -= float(frame.start @ frame.direction)
+    n = xy @ frame.normal
+    n -= float(frame.start @ frame.normal)
     v = z - frame.floor
-    keep = (u >= 0.0) & (u <= frame.length) & (np.abs(n) <= reach) & (v >= 0.0) & (v <= frame.height)
+    keep = np.flatnonzero((u >= 0.0) & (u <= frame.length) & (np.abs(n) <= reach) & (v >= 0.0)
+                          & (v <= frame.height))
     return WallPoints(u[keep], n[keep], v[keep], rows[keep])

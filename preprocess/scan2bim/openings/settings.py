@@ -14,6 +14,8 @@ from ..settings import section, setting
 class OpeningSettings:
     """Openings: wall faces, rays through walls, holes, doors and windows, sizes and swings."""
 
+    threads: int = setting(2, "Walls (and stations, when tracing rays) handled at once, in threads; 1 handles "
+                           "them one after the other. The results are the same.", low=1, high=64)
     # project_to_wall
     index_cell: float = setting(0.5, "Plan cell (m) of the index used to gather the points near each wall.",
                                 low=0.1, high=10.0)

@@ -54,13 +54,14 @@ class WallRays:
     views: tuple = ()
 
 
-def estimate_sensors(points, station, *, floor, settings):
+def estimate_sensors(points, station, *, floor, settings, rows=None):
     """Sensor positions estimated from each station's points: ``(s, 3)`` float64.
 
     A scanner's rays converge above it, so its points on the ceiling are
     densest right above the sensor: the plan position is that density peak; the
     height is ``sensor_height`` above ``floor``. ``station`` may be ``None``
-    (one station). A station without points gets NaN.
+    (one station). A station without points gets NaN. ``rows`` (optional,
+    increasing) takes only those rows of ``points`` (and of ``station``), without copying them.
 
     >>> import numpy as np
     >>> from scan2bim.openings.settings import OpeningSettings
@@ -71,25 +72,31 @@ def estimate_sensors(points, station, *, floor, settings):
     >>> estimate_sensors(ceiling, None, floor=0.0, settings=OpeningSettings()).round(1).tolist()
     [[1.0, 2.0, 1.5]]
     """
-    station = np.zeros(len(points), dtype=np.int32) if station is None else np.asarray(station)
+    size = len(points) if rows is None else len(rows)
+    station = (np.zeros(size, dtype=np.int32) if station is None else np.asarray(station) if rows is None
+               else np.asarray(station)[rows])
     count = int(station.max()) + 1 if len(station) else 0
     out = np.full((count, 3), np.nan)
-    # one pass over the points: sorted by station once, not a mask per station
-    order = _stable_order(station) if count > 1 else np.arange(len(station))
-    bounds = np.searchsorted(station[order], np.arange(count + 1))
+    # one pass over the points: sorted by station once (if they are not in station order), not a mask per station
+    order = _stable_order(station) if count > 1 else None
+    bounds = np.searchsorted(station if order is None else station[order], np.arange(count + 1))
     for s in range(count):
-        mine = order[bounds[s]:bounds[s + 1]]
-        if len(mine) == 0:
+        a, b = int(bounds[s]), int(bounds[s + 1])
+        if b == a:
             continue
+        mine = slice(a, b) if order is None else order[a:b]
+        if rows is not None:
+            mine = np.asarray(rows)[mine]
         z = points[mine, 2]                      # the heights first: only the top fifth is gathered whole
-        top = points[mine[z >= np.quantile(z, 0.8)]]
+        high = np.flatnonzero(z >= np.quantile(z, 0.8))
+        top = points[high + a if isinstance(mine, slice) else mine[high]]
         ij = np.floor(top[:, :2] / settings.sensor_cell).astype(np.int64)
         base = np.array([ij[:, 0].min(), ij[:, 1].min()])
         ij -= base
         # the densest plan cell (the lowest (i, j) among equals), counted without sorting
-        rows = int(ij[:, 1].max()) + 1
-        best = int(np.argmax(np.bincount(ij[:, 0] * rows + ij[:, 1])))
-        peak = (base + np.array(divmod(best, rows)) + 0.5) * settings.sensor_cell
+        span = int(ij[:, 1].max()) + 1
+        best = int(np.argmax(np.bincount(ij[:, 0] * span + ij[:, 1])))
+        peak = (base + np.array(divmod(best, span)) + 0.5) * settings.sensor_cell
         close = np.hypot(*(top[:, :2] - peak).T) <= 2.0 * settings.sensor_cell
         out[s, :2] = np.median(top[close, :2], axis=0)
         out[s, 2] = floor + settings.sensor_height
@@ -117,8 +124,11 @@ class _OnWalls:
 
 
 def _stable_order(keys):
-    """``np.argsort(keys, kind="stable")`` of integer keys, in their smallest type (small keys: a radix sort)."""
-    if len(keys) and keys.min() >= 0:
+    """``np.argsort(keys, kind="stable")`` of integer keys, in their smallest type (small keys: a radix sort);
+    ``None`` when they are in order already (the stations of a file one after the other)."""
+    if len(keys) < 2 or bool(np.all(keys[1:] >= keys[:-1])):
+        return None
+    if keys.min() >= 0:
         keys = keys.astype(np.min_scalar_type(int(keys.max())))
     return np.argsort(keys, kind="stable")
 
@@ -143,7 +153,7 @@ def _wedges(az, lo, span):
     return [(np.searchsorted(az, lo), len(az)), (0, np.searchsorted(az, hi - 2 * math.pi, side="right"))]
 
 
-def trace_rays(points, frames, *, station, sensors, settings, extend=0.0):
+def trace_rays(points, frames, *, station, sensors, settings, extend=0.0, pool=None):
     """Where rays pass through each wall's plane, and the shadows in front of it: one :class:`WallRays` per frame.
 
     Parameters
@@ -170,10 +180,9 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0):
     the faces of any of ``frames`` cast none (a wall meeting this one hides it
     from some stations only, and others may see through an opening there). An
     even sample of at most ``ray_points`` points is traced. No points or no
-    frames give empty arrays.
+    frames give empty arrays. ``pool`` (an executor) traces the stations in its
+    threads; the results are the same.
     """
-    out = [([], [], [], [], [], []) for _ in frames]
-    views = [[] for _ in frames]
     if len(points) == 0 or not len(frames):
         return [WallRays(*(np.zeros(0),) * 6) for _ in frames]
     stride = max(1, int(math.ceil(len(points) / settings.ray_points)))
@@ -182,23 +191,35 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0):
     st = np.zeros(len(pts), dtype=np.int64) if station is None else np.asarray(station)[rows].astype(np.int64)
     on_wall = _OnWalls(pts, frames, settings.face_outside + settings.shadow_gap)
     order = _stable_order(st)
-    st_sorted = st[order]
-    bounds = np.searchsorted(st_sorted, np.arange(len(sensors) + 1))
-    for s, sensor in enumerate(sensors):
-        if not np.all(np.isfinite(sensor)):
-            continue
-        ids = order[bounds[s]:bounds[s + 1]]
-        if len(ids) == 0:
-            continue
-        rel = pts[ids] - sensor
-        az = np.arctan2(rel[:, 1], rel[:, 0])
-        by_az = np.argsort(az)
-        az, rel, ids = az[by_az], rel[by_az], ids[by_az]
-        for k, f in enumerate(frames):
-            s_rel = sensor[:2] - f.start
-            n_s = float(s_rel @ f.normal)
-            if abs(n_s) <= f.half:
-                continue
+    order = np.arange(len(st)) if order is None else order
+    bounds = np.searchsorted(st[order], np.arange(len(sensors) + 1))
+    jobs = [(pts, order[bounds[s]:bounds[s + 1]], sensor) for s, sensor in enumerate(sensors)
+            if np.all(np.isfinite(sensor)) and bounds[s + 1] > bounds[s]]
+    # station by station (in threads when a pool is given), joined in station order: the same either way
+    one = lambda job: _one_station(*job, frames, on_wall, settings, extend)  # noqa: E731
+    per_station = list(pool.map(one, jobs) if pool is not None else map(one, jobs))
+    out = []
+    for k in range(len(frames)):
+        parts = [p[k] for p in per_station]
+        arrays = [np.concatenate([q[i] for q in parts]) if parts else np.zeros(0) for i in range(6)]
+        out.append(WallRays(*arrays, views=tuple(q[6] for q in parts if q[6] is not None)))
+    return out
+
+
+def _one_station(pts, ids, sensor, frames, on_wall, settings, extend):
+    """One station's rays at each of ``frames``: per frame the six arrays of :class:`WallRays`, and its view
+    (``None`` unless it looked into an opening of that wall)."""
+    rel = pts[ids] - sensor
+    az = np.arctan2(rel[:, 1], rel[:, 0])
+    by_az = np.argsort(az)
+    az, rel, ids = az[by_az], rel[by_az], ids[by_az]
+    out = []
+    for f in frames:
+        parts = ([], [], [], [], [], [])
+        view = None
+        s_rel = sensor[:2] - f.start
+        n_s = float(s_rel @ f.normal)
+        if abs(n_s) > f.half:
             sign = math.copysign(1.0, n_s)
             u_s = float(s_rel @ f.direction)
             a = f.start - f.direction * extend - sensor[:2]
@@ -225,25 +246,24 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0):
                 into += int(np.count_nonzero(beyond | entered))
                 if not pick.any():
                     continue
-                r, dn, entered, beyond = r[pick], dn[pick], entered[pick], beyond[pick]
+                picked = np.flatnonzero(pick)
+                r, dn, entered, beyond = r[picked], dn[picked], entered[picked], beyond[picked]
                 t = np.where(entered, (sign * f.half - n_s) / dn, -n_s / dn)
                 u = u_s + t * (r[:, :2] @ f.direction)
                 v = sensor[2] + t * r[:, 2] - f.floor
                 keep = (u >= -extend) & (u <= f.length + extend) & (v >= 0.0) & (v <= f.height)
                 # points on the walls cast no shadow; only those whose ray meets this wall are tested
                 shade = keep & ~beyond & ~entered
-                keep[shade] = on_wall.off(ids[i0:i1][pick][shade])
-                out[k][0].append(u[keep & beyond])
-                out[k][1].append(v[keep & beyond])
-                out[k][2].append(u[keep & ~beyond & ~entered])
-                out[k][3].append(v[keep & ~beyond & ~entered])
-                out[k][4].append(u[keep & entered])
-                out[k][5].append(v[keep & entered])
+                keep[shade] = on_wall.off(ids[i0 + picked[shade]])
+                shadow = keep & ~beyond & ~entered
+                for i, mask in enumerate((keep & beyond, keep & beyond, shadow, shadow, keep & entered,
+                                          keep & entered)):
+                    parts[i].append((u if i % 2 == 0 else v)[mask])
             if into >= settings.min_through_rays:        # this station looked into an opening of the wall
                 seen = [_view(r, dn, n_s, u_s, sensor[2], f, extend) for r, dn in chunks]
-                views[k].append(tuple(np.concatenate(x) for x in zip(*seen)))
-    return [WallRays(*(np.concatenate(x) if x else np.zeros(0) for x in parts), views=tuple(seen))
-            for parts, seen in zip(out, views)]
+                view = tuple(np.concatenate(x) for x in zip(*seen))
+        out.append(tuple(np.concatenate(x) if x else np.zeros(0) for x in parts) + (view,))
+    return out
 
 
 def _view(rel, dn, n_s, u_s, z_s, frame, extend):
