@@ -27,3 +27,15 @@ def test_the_small_preset_openings_are_found_in_the_true_walls_and_sized_within_
     assert scores.windows.host_accuracy == 1.0
     closed = [d for d in found.doors if d.state == "closed"]
     assert scores.doors.precision == 1.0 and len(closed) >= 1
+
+
+def test_walls_and_stations_handled_in_threads_give_the_same_openings_as_one_after_the_other():
+    scan = simulate_scan("small", seed=2, settings=SimulateSettings(resolution_factor=1.5))
+    origin = np.asarray(scan.origin)
+    (level,) = scan.truth.manifest.levels
+    storey = Storey(level.name, level.elevation, level.elevation + level.height)
+    found = [detect_openings(scan.points - origin, scan.truth.walls, storey, station=scan.station,
+                             sensors=scan.station_positions - origin, settings=OpeningSettings(threads=threads))
+             for threads in (1, 3)]
+    assert found[0].windows and found[0].doors
+    assert found[0] == found[1]
