@@ -221,12 +221,16 @@ class VoxelSums:
         (``uint8`` up to 256 stations): a 100 M point scan keeps tens of
         millions of points, and the station array is with them to the end.
         Called once: the held parts are let go station by station as the
-        result grows in place (``realloc``), so that the parts and the whole
-        result are never held side by side.
+        result is written, so that the parts and the whole result are never
+        held side by side. The result is allocated for the rows held (at
+        least the voxels), which take memory only once written, and cut to
+        the voxels at the end.
         """
         stations = sorted(self.parts)
-        points = np.empty((0, 3))
-        station = np.empty(0, dtype=np.min_scalar_type(stations[-1] if stations else 0))
+        held = sum(len(part) if self.voxel <= 0 else len(part[0]) for parts in self.parts.values() for part in parts)
+        points = np.empty((held, 3))
+        station = np.empty(held, dtype=np.min_scalar_type(stations[-1] if stations else 0))
+        stop = 0
         freed = 0
         for s in stations:
             parts = self.parts.pop(s)
@@ -240,20 +244,19 @@ class VoxelSums:
             parts.reverse()
             while parts:
                 block = parts.pop()  # (n, 3) points, or three centroid columns
-                start = len(points)
-                stop = start + len(block if self.voxel <= 0 else block[0])
-                points.resize((stop, 3), refcheck=False)  # nothing else refers to them
-                station.resize(stop, refcheck=False)
+                start, stop = stop, stop + len(block if self.voxel <= 0 else block[0])
                 if self.voxel <= 0:
-                    points[start:] = block
+                    points[start:stop] = block
                 else:
                     for axis in range(3):
-                        points[start:, axis] = block[axis]
-                station[start:] = s
+                        points[start:stop, axis] = block[axis]
+                station[start:stop] = s
                 del block
             if freed >= _RELEASE_BYTES:  # the parts freed on the heap go back before the result grows more
                 release_memory()
                 freed = 0
+        points.resize((stop, 3), refcheck=False)  # in place: nothing else refers to them
+        station.resize(stop, refcheck=False)
         return points, station
 
 
