@@ -2,10 +2,11 @@
 
 numpy keeps arrays below glibc's mmap threshold (which grows to 32 MB as
 large arrays are freed) on the C heap, and freed heap pages stay resident for
-the next allocations of that size. When a large array grows as small ones are
-freed, as the read's result does while the per-station voxel sums are turned
+the next allocations of that size. When a large array is filled as small ones
+are freed, as the read's result is while the per-station voxel sums are turned
 into it (:meth:`scan2bim.io.reduce_voxels.VoxelSums.result`), the two are held
-side by side unless the freed pages go back: ``malloc_trim(0)`` hands every
+side by side unless the freed pages go back (large preset: 786 -> 450 MB held
+after reading, 847 -> 801 MB at the peak): ``malloc_trim(0)`` hands every
 free heap page back (glibc 2.8 and later trim inside the heap, not only at
 its top) for one walk over the heap's free chunks. Between pipeline stages it
 buys nothing (the next stage reuses the freed pages), and a fixed mmap
