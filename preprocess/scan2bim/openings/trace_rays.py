@@ -267,7 +267,8 @@ def _one_station(pts, ids, sensor, frames, on_wall, settings, extend):
 
 
 def _view(rel, dn, n_s, u_s, z_s, frame, extend):
-    """Where the rays ``rel`` (from a sensor at ``n_s``, ``u_s``, height ``z_s``) toward ``frame``'s wall met its plane."""
+    """Where the rays ``rel`` (from a sensor at ``n_s``, ``u_s``, height ``z_s``) toward ``frame``'s wall met
+    its plane: ``(u, v)`` within the wall (and ``extend`` beyond its ends)."""
     toward = dn * math.copysign(1.0, n_s) < 0
     r, t = rel[toward], -n_s / dn[toward]
     u = u_s + t * (r[:, :2] @ frame.direction)
