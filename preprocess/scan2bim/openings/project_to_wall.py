@@ -78,16 +78,29 @@ class PlanIndex:
             self.starts = np.zeros(1, dtype=np.int64)
             self.sorted_xy, self.sorted_z = np.zeros((0, 2)), np.zeros(0)
             return
-        x, y = (points[:, k] if rows is None else points[rows, k] for k in (0, 1))
-        self.lo = np.array([x.min(), y.min()])    # column by column: no strided reduction
-        i, j = self._cells(x, self.lo[0]), self._cells(y, self.lo[1])
+        cells, lo = [], []
+        for k in (0, 1):                      # one column at a time: a 65 M point storey keeps few temporaries
+            x = points[:, k] if rows is None else points[rows, k]
+            lo.append(x.min())
+            cells.append(self._cells(x, lo[-1]))
+            del x
+        self.lo = np.array(lo)
+        i, j = cells
+        del cells
         self.shape = (int(i.max()) + 1, int(j.max()) + 1)
         count = self.shape[0] * self.shape[1]
-        key = i.astype(np.int64) * self.shape[1] + j if count > 2 ** 31 - 1 else i * self.shape[1] + j
+        key = i.astype(np.int64) if count > 2 ** 31 - 1 else i
+        key *= self.shape[1]
+        key += j
+        del i, j
+        key = key.astype(np.min_scalar_type(count - 1))
         # a stable sort of small keys is a radix sort (their order within a cell is kept)
-        order = np.argsort(key.astype(np.min_scalar_type(count - 1)), kind="stable")
+        order = np.argsort(key, kind="stable")
         self.starts = np.r_[0, np.cumsum(np.bincount(key, minlength=count))]
-        self.order = order if rows is None else np.asarray(rows)[order]
+        del key
+        kind = np.int32 if len(points) < 2 ** 31 else np.int64   # 4 bytes a row, not 8
+        self.order = (order if rows is None else np.asarray(rows)[order]).astype(kind)
+        del order
         # cell by cell (a wall's points are a few contiguous slices), plan and height apart (no strided copies)
         self.sorted_xy = points[:, :2][self.order]
         self.sorted_z = points[:, 2][self.order]

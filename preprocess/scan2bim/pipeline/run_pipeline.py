@@ -85,6 +85,7 @@ def _storey_walls(points, storey, settings, stages, first_id, sensors=None):
     margin = (1.0 - settings.spacing_share) / 2 * storey.height
     middle = points[(z > storey.floor + margin) & (z < storey.ceiling - margin)]
     spacing = point_spacing(middle)
+    del middle
     ws = adapt_settings(settings, spacing)
     if ws != settings:
         log.info("%s: points %.3f m apart, sparser than %.3f m: wall cells of %.3f m", name, spacing,

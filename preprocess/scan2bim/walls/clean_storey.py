@@ -184,6 +184,7 @@ def clean_storey(points, floor, ceiling, *, sensors=None, settings=WallSettings(
     near_floor = np.abs(z - floor) <= band
     in_slice = (z > floor + settings.slice_bottom) & (z < ceiling - settings.slice_top)
     points_in = int(np.count_nonzero((z >= floor - band) & (z <= ceiling + band)))
+    del z
     ceiling_xy = np.ascontiguousarray(points[near_ceiling, :2])
     floor_xy = np.ascontiguousarray(points[near_floor, :2])
     rows = np.flatnonzero(in_slice)
@@ -195,6 +196,7 @@ def clean_storey(points, floor, ceiling, *, sensors=None, settings=WallSettings(
         hi = np.max([[a[:, 0].max(), a[:, 1].max()] for a in parts], axis=0)
     else:
         lo = hi = np.zeros(2)
+    del parts                           # it holds slice_xy and the uncut floor and ceiling points
     grid = grid_over(lo, hi, settings.footprint_cell, pad=int(np.ceil(
         (settings.footprint_margin + settings.footprint_closing) / settings.footprint_cell)) + 2)
     interior, inside = _footprint(ceiling_xy, grid, settings, sensors)
