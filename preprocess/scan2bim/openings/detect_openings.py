@@ -217,6 +217,16 @@ def _sensors(points, rows, station, sensors, floor, settings):
     return out
 
 
+def _each(pool, work, items, sizes):
+    """``[work(item) for item in items]``, in ``pool``'s threads if given, the largest items first (the
+    last thread to finish has a small one left)."""
+    if pool is None:
+        return [work(item) for item in items]
+    order = sorted(range(len(items)), key=lambda k: -sizes[k])
+    done = dict(zip(order, pool.map(work, [items[k] for k in order])))
+    return [done[k] for k in range(len(items))]
+
+
 def detect_openings(points, walls, storey, *, station=None, sensors=None, settings, first_ids=(1, 1)):
     """The windows and doors of ``storey`` in ``walls``: an :class:`Openings`.
 
@@ -252,16 +262,20 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
     in_storey = (points[:, 2] >= storey.floor - settings.face_outside) & (points[:, 2] <= top + settings.face_outside)
     # the storey's rows of the points (None: all of them), indexed without a copy
     rows = None if in_storey.all() else np.flatnonzero(in_storey)
-    sensors = _sensors(points, rows, station, sensors, storey.floor, settings)
-    index = PlanIndex(points, cell=settings.index_cell, rows=rows)
     with ThreadPoolExecutor(max_workers=settings.threads) if settings.threads > 1 else nullcontext() as pool:
-        each = pool.map if pool is not None else map
+        # the sensors are estimated while the points are indexed
+        known = (pool.submit(_sensors, points, rows, station, sensors, storey.floor, settings) if pool is not None
+                 else None)
+        index = PlanIndex(points, cell=settings.index_cell, rows=rows)
+        sensors = known.result() if known is not None else _sensors(points, rows, station, sensors, storey.floor,
+                                                                    settings)
         # the faces where the points are: openings are measured in these frames, placed on the walls' own lines
-        fitted, nears = zip(*each(lambda f: _near_fitted(points, index, f, settings), frames))
+        fitted, nears = zip(*_each(pool, lambda f: _near_fitted(points, index, f, settings), frames,
+                                   [f.length for f in frames]))
         crossings = trace_rays(points, fitted, station=station, sensors=sensors, settings=settings,
                                extend=settings.max_fragment_gap, pool=pool)
-        found = list(each(lambda w: _wall_openings(*w, mine, station, sensors, settings),
-                          zip(nears, fitted, crossings)))
+        found = _each(pool, lambda w: _wall_openings(*w, mine, station, sensors, settings),
+                      list(zip(nears, fitted, crossings)), [len(n.u) for n in nears])
     windows, doors, reveals = [], [], []
     window_no, door_no = first_ids
     for frame, fit, openings in zip(frames, fitted, found):

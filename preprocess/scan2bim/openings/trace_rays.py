@@ -195,9 +195,15 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0, pool=N
     bounds = np.searchsorted(st[order], np.arange(len(sensors) + 1))
     jobs = [(pts, order[bounds[s]:bounds[s + 1]], sensor) for s, sensor in enumerate(sensors)
             if np.all(np.isfinite(sensor)) and bounds[s + 1] > bounds[s]]
-    # station by station (in threads when a pool is given), joined in station order: the same either way
+    # station by station (in threads when a pool is given, the largest first), joined in station order:
+    # the same either way
     one = lambda job: _one_station(*job, frames, on_wall, settings, extend)  # noqa: E731
-    per_station = list(pool.map(one, jobs) if pool is not None else map(one, jobs))
+    if pool is None:
+        per_station = [one(job) for job in jobs]
+    else:
+        order = sorted(range(len(jobs)), key=lambda k: -len(jobs[k][1]))
+        done = dict(zip(order, pool.map(one, [jobs[k] for k in order])))
+        per_station = [done[k] for k in range(len(jobs))]
     out = []
     for k in range(len(frames)):
         parts = [p[k] for p in per_station]
