@@ -128,22 +128,25 @@ def _fragments(frames, walls, crossings, settings):
     return tuple(sorted(set(pairs)))
 
 
-def _sides(near, frame, station, sensors):
-    """The side of ``frame``'s wall each of ``near``'s points was seen from: +1 left, -1 right, 0 unknown."""
+def _sides(near, frame, seen_by, sensors):
+    """The side of ``frame``'s wall each of ``near``'s points was seen from: +1 left, -1 right, 0 unknown.
+
+    ``seen_by`` is the station of each of ``near``'s points (``None``: one station).
+    """
     offset = (sensors[:, :2] - frame.start) @ frame.normal
     of_station = np.where(offset > frame.half, 1.0, np.where(offset < -frame.half, -1.0, 0.0))
     of_station[~np.isfinite(offset)] = 0.0
-    if station is None:
+    if seen_by is None:
         return np.full(len(near.u), of_station[0] if len(of_station) else 0.0)
-    return of_station[np.asarray(station)[near.rows]]
+    return of_station[seen_by]
 
 
-def _sensor_u(near, frame, station, sensors):
+def _sensor_u(near, frame, seen_by, sensors):
     """Where along ``frame``'s wall the sensor that saw each of ``near``'s points stood (NaN unknown)."""
     along = (sensors[:, :2] - frame.start) @ frame.direction
-    if station is None:
+    if seen_by is None:
         return np.full(len(near.u), along[0] if len(along) else np.nan)
-    return along[np.asarray(station)[near.rows]]
+    return along[seen_by]
 
 
 def _near_fitted(points, index, frame, settings):
@@ -164,7 +167,8 @@ def _near_fitted(points, index, frame, settings):
 
 def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
     holes = find_holes(near, crossing, frame, settings=settings)
-    closed = find_closed_doors(near, _sides(near, frame, station, sensors), frame, settings=settings)
+    seen_by = None if station is None else np.take(np.asarray(station), near.rows)
+    closed = find_closed_doors(near, _sides(near, frame, seen_by, sensors), frame, settings=settings)
     blocked = _blocked(frame, walls, walls, settings)
     found = []
     for hole in holes + closed:
@@ -182,7 +186,7 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
         kind, state = what
         swing = door_swing(near, frame, m.u0, m.u1, settings=settings) if state == "open" else None
         found.append(_Found(frame, kind, state, m.u0, m.u1, m.v0, m.v1, hole.rays, swing, m.thickness, m.centre))
-    sensor_u = _sensor_u(near, frame, station, sensors)
+    sensor_u = _sensor_u(near, frame, seen_by, sensors)
     for hidden in find_hidden_doors(near, frame, sensor_u=sensor_u, settings=settings):
         over = [f for f in found if f.u0 < hidden.u1 and f.u1 > hidden.u0]
         if any(f.kind == DOOR and f.u1 - f.u0 >= hidden.u1 - hidden.u0 - settings.leaf_door_slack for f in over):

@@ -101,9 +101,10 @@ class PlanIndex:
         kind = np.int32 if len(points) < 2 ** 31 else np.int64   # 4 bytes a row, not 8
         self.order = (order if rows is None else np.asarray(rows)[order]).astype(kind)
         del order
-        # cell by cell (a wall's points are a few contiguous slices), plan and height apart (no strided copies)
-        self.sorted_xy = points[:, :2][self.order]
-        self.sorted_z = points[:, 2][self.order]
+        # cell by cell (a wall's points are a few contiguous slices, joined into new arrays by near_segment);
+        # whole rows taken at once are faster than each column's fancy index
+        taken = np.take(points, self.order, axis=0)
+        self.sorted_xy, self.sorted_z = taken[:, :2], taken[:, 2]
 
     def _cells(self, x, lo):
         """The cell numbers of coordinates ``x`` (at least ``lo``): floor((x - lo) / cell), one pass each."""
