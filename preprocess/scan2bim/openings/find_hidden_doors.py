@@ -60,9 +60,9 @@ def _missing(face_u, face_v, u0, u1, top, settings):
     return 1.0 - len(seen) / len(cols)
 
 
-def _leaves(near, frame, sign, settings):
-    """Leaf candidates ``(hinge_u, length, top, rows of near, slope du/ddepth)`` in front of the face on side ``sign``."""
-    depth = sign * near.n - frame.half
+def _leaves(near, frame, depth, settings):
+    """Leaf candidates ``(hinge_u, length, top, rows of near, slope du/ddepth)`` in front of a face; ``depth`` is
+    how far each of ``near``'s points stands in front of it."""
     out = (depth >= settings.leaf_gap) & (depth <= settings.door_max_width + settings.leaf_gap)
     rows = np.flatnonzero(out & (near.v >= settings.leaf_low) & (near.v <= settings.leaf_high))
     if len(rows) < settings.min_leaf_points:
@@ -131,7 +131,7 @@ def find_hidden_doors(near, frame, *, sensor_u=None, settings):
         ahead = np.flatnonzero((depth >= settings.leaf_gap) & (near.v >= settings.leaf_low)
                                & (near.v <= settings.leaf_high))
         ahead_u, ahead_depth = near.u[ahead], depth[ahead]
-        for hinge, length, top, rows, slope in _leaves(near, frame, sign, settings):
+        for hinge, length, top, rows, slope in _leaves(near, frame, depth, settings):
             spans = [(hinge, hinge + length), (hinge - length, hinge)]
             missing = [_missing(fu, fv, a, b, top - settings.recess_bound, settings) for a, b in spans]
             k = int(np.argmax(missing))
