@@ -94,8 +94,8 @@ def measure_tilt(points, *, settings=LevelSettings()):
     if not s.level_scan or len(points) < s.neighbours:
         return identity
     limit = s.presample * s.level_points
-    if len(points) > limit:      # indices drawn with replacement: cheap on 100 M points, and enough for a median
-        points = points[np.unique(np.random.default_rng(0).integers(0, len(points), limit))]
+    if len(points) > limit:      # every k-th point: no random draw over 100 M points, and enough for a median
+        points = points[::int(np.ceil(len(points) / limit))]
     _, normals, _ = sample_normals(points, settings=replace(s, max_points=s.level_points))
     normals = normals * np.where(normals[:, 2:3] < 0, -1.0, 1.0)
     up = np.array([0.0, 0.0, 1.0])

@@ -14,9 +14,10 @@ import logging
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage, signal
+from scipy import ndimage
 from scipy.spatial import cKDTree
 
+from .find_peaks import find_peaks
 from .settings import WallSettings
 from .wall_line import PlanLine
 
@@ -109,7 +110,7 @@ def dominant_directions(angles, *, settings=WallSettings(), min_mass):
     mass = ndimage.convolve1d(hist.astype(float), np.ones(2 * half + 1), mode="wrap")
     smooth = ndimage.gaussian_filter1d(hist.astype(float), max(half / 2.0, 1.0), mode="wrap")
     padded = np.r_[smooth[-3:], smooth, smooth[:3]]
-    peaks, _ = signal.find_peaks(padded)
+    peaks = find_peaks(padded)
     peaks = np.unique((peaks - 3) % nb)
     peaks = peaks[np.argsort(-smooth[peaks], kind="stable")]
     found = []
@@ -258,7 +259,7 @@ def _faces_along(cols, sel, k, theta, min_cells, s):
     hist = np.bincount(((d - lo) / s.offset_bin).astype(np.int64), minlength=nb).astype(float)
     half = max(int(round(s.face_band / s.offset_bin)), 1)
     mass = ndimage.convolve1d(hist, np.ones(2 * half + 1), mode="constant")
-    peaks, _ = signal.find_peaks(mass, height=min_cells, distance=max(int(s.min_thickness / s.offset_bin * 0.8), 1))
+    peaks = find_peaks(mass, height=min_cells, distance=max(int(s.min_thickness / s.offset_bin * 0.8), 1))
     peaks = peaks[np.argsort(-mass[peaks])]
     free = np.ones(len(sel), dtype=bool)
     lintel = _lintels(cols, n, u, s)
