@@ -39,10 +39,10 @@ from .door_swing import door_swing
 from .find_closed_doors import find_closed_doors
 from .find_hidden_doors import find_hidden_doors
 from .fit_faces import fit_faces
-from .find_holes import THROUGH, find_holes
+from .find_holes import THROUGH, face_points, find_holes
 from .measure_openings import Measured, Reveal, measure_opening
 from .project_to_wall import PlanIndex, WallPoints, project_to_wall, wall_frame
-from .trace_rays import estimate_sensors, trace_rays
+from .trace_rays import estimate_sensors, sort_stations, trace_rays
 
 log = logging.getLogger(__name__)
 
@@ -166,7 +166,8 @@ def _near_fitted(points, index, frame, settings):
 
 
 def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
-    holes = find_holes(near, crossing, frame, settings=settings)
+    faces = face_points(near, frame, settings=settings)
+    holes = find_holes(near, crossing, frame, settings=settings, faces=faces)
     seen_by = None if station is None else np.take(np.asarray(station), near.rows)
     closed = find_closed_doors(near, _sides(near, frame, seen_by, sensors), frame, settings=settings)
     blocked = _blocked(frame, walls, walls, settings)
@@ -187,7 +188,7 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
         swing = door_swing(near, frame, m.u0, m.u1, settings=settings) if state == "open" else None
         found.append(_Found(frame, kind, state, m.u0, m.u1, m.v0, m.v1, hole.rays, swing, m.thickness, m.centre))
     sensor_u = _sensor_u(near, frame, seen_by, sensors)
-    for hidden in find_hidden_doors(near, frame, sensor_u=sensor_u, settings=settings):
+    for hidden in find_hidden_doors(near, frame, sensor_u=sensor_u, settings=settings, faces=faces):
         over = [f for f in found if f.u0 < hidden.u1 and f.u1 > hidden.u0]
         if any(f.kind == DOOR and f.u1 - f.u0 >= hidden.u1 - hidden.u0 - settings.leaf_door_slack for f in over):
             continue
@@ -219,6 +220,12 @@ def _sensors(points, rows, station, sensors, floor, settings):
         out[fill] = estimated[fill]
         log.info("sensor positions of %d station(s) estimated from their points", len(fill))
     return out
+
+
+def _stations(points, rows, station, sensors, floor, settings):
+    """The sensors (:func:`_sensors`) and the stations' points sorted around them (:func:`.sort_stations`)."""
+    sensors = _sensors(points, rows, station, sensors, floor, settings)
+    return sensors, sort_stations(points, station=station, sensors=sensors, settings=settings)
 
 
 def _each(pool, work, items, sizes):
@@ -267,17 +274,17 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
     # the storey's rows of the points (None: all of them), indexed without a copy
     rows = None if in_storey.all() else np.flatnonzero(in_storey)
     with ThreadPoolExecutor(max_workers=settings.threads) if settings.threads > 1 else nullcontext() as pool:
-        # the sensors are estimated while the points are indexed
-        known = (pool.submit(_sensors, points, rows, station, sensors, storey.floor, settings) if pool is not None
-                 else None)
+        # the sensors are estimated, and each station's points sorted around its sensor, while the points are
+        # indexed
+        ahead = lambda: _stations(points, rows, station, sensors, storey.floor, settings)  # noqa: E731
+        known = pool.submit(ahead) if pool is not None else None
         index = PlanIndex(points, cell=settings.index_cell, rows=rows)
-        sensors = known.result() if known is not None else _sensors(points, rows, station, sensors, storey.floor,
-                                                                    settings)
+        sensors, stations = known.result() if known is not None else ahead()
         # the faces where the points are: openings are measured in these frames, placed on the walls' own lines
         fitted, nears = zip(*_each(pool, lambda f: _near_fitted(points, index, f, settings), frames,
                                    [f.length for f in frames]))
         crossings = trace_rays(points, fitted, station=station, sensors=sensors, settings=settings,
-                               extend=settings.max_fragment_gap, pool=pool)
+                               extend=settings.max_fragment_gap, pool=pool, stations=stations)
         found = _each(pool, lambda w: _wall_openings(*w, mine, station, sensors, settings),
                       list(zip(nears, fitted, crossings)), [len(n.u) for n in nears])
     windows, doors, reveals = [], [], []

@@ -37,7 +37,7 @@ import numpy as np
 from scipy import ndimage
 
 from ..handoff.model import Swing
-from .find_holes import face_masks
+from .find_holes import face_points
 
 
 @dataclass(frozen=True)
@@ -112,18 +112,17 @@ def _leaves(near, frame, depth, settings):
     return found
 
 
-def find_hidden_doors(near, frame, *, sensor_u=None, settings):
+def find_hidden_doors(near, frame, *, sensor_u=None, settings, faces=None):
     """The open doors of one wall found from their leaves: a tuple of :class:`HiddenDoor`, along the wall.
 
     ``near`` are the points near the wall up to ``swing_reach`` in front of its
     faces (:func:`~.project_to_wall.project_to_wall`); ``sensor_u`` is, per point,
     where along the wall its station's sensor stood (NaN unknown). A leaf seen
     from the doorway's side shows its face on the jamb; seen from the wall's
-    side, its other face, ``leaf_thickness`` short of the jamb.
+    side, its other face, ``leaf_thickness`` short of the jamb. ``faces`` is
+    :func:`~.find_holes.face_points` of ``near``, if already computed.
     """
-    left, right, _ = face_masks(near, frame, settings=settings)
-    faces = left | right
-    fu, fv = near.u[faces], near.v[faces]
+    fu, fv = face_points(near, frame, settings=settings) if faces is None else faces
     doors = []
     for sign, side in ((1.0, "left"), (-1.0, "right")):
         depth = sign * near.n - frame.half

@@ -72,6 +72,13 @@ def face_masks(near, frame, *, settings):
     return on(depth_left), on(depth_right), inner
 
 
+def face_points(near, frame, *, settings):
+    """``(u, v)`` of ``near``'s points on either face (:func:`face_masks`), to share among a wall's searches."""
+    left, right, _ = face_masks(near, frame, settings=settings)
+    faces = left | right
+    return near.u[faces], near.v[faces]
+
+
 def _raster(u, v, shape, cell):
     i = np.clip((u / cell).astype(np.int64), 0, shape[0] - 1)
     j = np.clip((v / cell).astype(np.int64), 0, shape[1] - 1)
@@ -191,7 +198,7 @@ def _free_above(open_cells, sl):
     return sl[1].stop + float(np.median(run))
 
 
-def find_holes(near, rays, frame, *, settings):
+def find_holes(near, rays, frame, *, settings, faces=None):
     """The candidate openings of one wall: a tuple of :class:`Hole`, ordered along the wall.
 
     Parameters
@@ -202,6 +209,8 @@ def find_holes(near, rays, frame, *, settings):
         Where rays passed through the wall's plane, and the shadows in front of it
         (:func:`~.trace_rays.trace_rays`).
     frame : WallFrame
+    faces : (u, v) arrays, optional
+        :func:`face_points` of ``near``, if already computed.
 
     A wall without points gives no holes.
     """
@@ -209,8 +218,8 @@ def find_holes(near, rays, frame, *, settings):
     shape = (max(1, int(math.ceil(frame.length / cell))), max(1, int(math.ceil(frame.height / cell))))
     if len(near.u) == 0:
         return ()
-    left, right, _ = face_masks(near, frame, settings=settings)
-    counts = _raster(near.u[left | right], near.v[left | right], shape, cell)
+    fu, fv = face_points(near, frame, settings=settings) if faces is None else faces
+    counts = _raster(fu, fv, shape, cell)
     solid = _close_sparse(counts > 0, counts, settings)
     cu, cv = rays.u, rays.v
     inside = (cu >= 0) & (cu <= frame.length) & (cv >= 0) & (cv <= frame.height)

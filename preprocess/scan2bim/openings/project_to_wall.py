@@ -96,7 +96,9 @@ class PlanIndex:
         key = key.astype(np.min_scalar_type(count - 1))
         # a stable sort of small keys is a radix sort (their order within a cell is kept)
         order = np.argsort(key, kind="stable")
-        self.starts = np.r_[0, np.cumsum(np.bincount(key, minlength=count))]
+        # where each cell's run begins among the sorted keys (the cells' counts' running sum, without bincount's
+        # conversion of every key to 8 bytes)
+        self.starts = np.searchsorted(key[order], np.arange(count + 1, dtype=key.dtype))
         del key
         kind = np.int32 if len(points) < 2 ** 31 else np.int64   # 4 bytes a row, not 8
         self.order = (order if rows is None else np.asarray(rows)[order]).astype(kind)

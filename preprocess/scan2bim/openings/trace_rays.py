@@ -153,7 +153,43 @@ def _wedges(az, lo, span):
     return [(np.searchsorted(az, lo), len(az)), (0, np.searchsorted(az, hi - 2 * math.pi, side="right"))]
 
 
-def trace_rays(points, frames, *, station, sensors, settings, extend=0.0, pool=None):
+@dataclass(frozen=True)
+class Stations:
+    """The traced sample of the points, station by station: each station's sensor and its points' rows in
+    ``pts``, offsets from the sensor and azimuths around it, sorted by azimuth (:func:`sort_stations`)."""
+
+    pts: np.ndarray
+    sensors: tuple
+    ids: tuple
+    rel: tuple
+    az: tuple
+
+
+def sort_stations(points, *, station, sensors, settings):
+    """The even sample of at most ``ray_points`` of ``points`` that :func:`trace_rays` traces, each station's
+    points sorted by azimuth around its sensor: a :class:`Stations`. It needs no wall, so it can be
+    made while the walls' points are gathered."""
+    stride = max(1, int(math.ceil(len(points) / settings.ray_points)))
+    # every stride-th row: a strided slice copied, faster than gathering its rows
+    pts = np.ascontiguousarray(points[::stride])
+    st = np.zeros(len(pts), dtype=np.int64) if station is None else np.asarray(station)[::stride].astype(np.int64)
+    order = _stable_order(st)
+    order = np.arange(len(st)) if order is None else order
+    bounds = np.searchsorted(st[order], np.arange(len(sensors) + 1))
+    out = ([], [], [], [])
+    for s, sensor in enumerate(sensors):
+        if not (np.all(np.isfinite(sensor)) and bounds[s + 1] > bounds[s]):
+            continue
+        ids = order[bounds[s]:bounds[s + 1]]
+        rel = pts[ids] - sensor
+        az = np.arctan2(rel[:, 1], rel[:, 0])
+        by_az = np.argsort(az)
+        for part, value in zip(out, (sensor, ids[by_az], rel[by_az], az[by_az])):
+            part.append(value)
+    return Stations(pts, *(tuple(part) for part in out))
+
+
+def trace_rays(points, frames, *, station, sensors, settings, extend=0.0, pool=None, stations=None):
     """Where rays pass through each wall's plane, and the shadows in front of it: one :class:`WallRays` per frame.
 
     Parameters
@@ -168,6 +204,8 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0, pool=N
     extend : float
         Crossings up to this far (m) beyond a wall's ends are kept too (``u`` < 0
         or > length), to see rays through gaps between wall pieces.
+    stations : Stations, optional
+        :func:`sort_stations` of the same points, stations and sensors, made beforehand.
 
     A point deeper than ``entry_depth`` behind the near face but not beyond the
     far one (a reveal, a sill, the floor of a doorway) gives an entry, where its
@@ -185,16 +223,10 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0, pool=N
     """
     if len(points) == 0 or not len(frames):
         return [WallRays(*(np.zeros(0),) * 6) for _ in frames]
-    stride = max(1, int(math.ceil(len(points) / settings.ray_points)))
-    rows = np.arange(0, len(points), stride)
-    pts = points[rows]
-    st = np.zeros(len(pts), dtype=np.int64) if station is None else np.asarray(station)[rows].astype(np.int64)
-    on_wall = _OnWalls(pts, frames, settings.face_outside + settings.shadow_gap)
-    order = _stable_order(st)
-    order = np.arange(len(st)) if order is None else order
-    bounds = np.searchsorted(st[order], np.arange(len(sensors) + 1))
-    jobs = [(pts, order[bounds[s]:bounds[s + 1]], sensor) for s, sensor in enumerate(sensors)
-            if np.all(np.isfinite(sensor)) and bounds[s + 1] > bounds[s]]
+    if stations is None:
+        stations = sort_stations(points, station=station, sensors=sensors, settings=settings)
+    on_wall = _OnWalls(stations.pts, frames, settings.face_outside + settings.shadow_gap)
+    jobs = list(zip(stations.sensors, stations.ids, stations.rel, stations.az))
     # station by station (in threads when a pool is given, the largest first), joined in station order:
     # the same either way
     one = lambda job: _one_station(*job, frames, on_wall, settings, extend)  # noqa: E731
@@ -212,13 +244,10 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0, pool=N
     return out
 
 
-def _one_station(pts, ids, sensor, frames, on_wall, settings, extend):
-    """One station's rays at each of ``frames``: per frame the six arrays of :class:`WallRays`, and its view
+def _one_station(sensor, ids, rel, az, frames, on_wall, settings, extend):
+    """One station's rays at each of ``frames`` (its points' rows ``ids``, offsets ``rel`` from the sensor and
+    azimuths ``az``, sorted by azimuth): per frame the six arrays of :class:`WallRays`, and its view
     (``None`` unless it looked into an opening of that wall)."""
-    rel = pts[ids] - sensor
-    az = np.arctan2(rel[:, 1], rel[:, 0])
-    by_az = np.argsort(az)
-    az, rel, ids = az[by_az], rel[by_az], ids[by_az]
     out = []
     for f in frames:
         parts = ([], [], [], [], [], [])
