@@ -60,11 +60,16 @@ def _missing(face_u, face_v, u0, u1, top, settings):
     return 1.0 - len(seen) / len(cols)
 
 
-def _leaves(near, frame, depth, settings):
+def _leaves(near, frame, depth, settings, ahead=None, tall=None):
     """Leaf candidates ``(hinge_u, length, top, rows of near, slope du/ddepth)`` in front of a face; ``depth`` is
-    how far each of ``near``'s points stands in front of it."""
-    out = (depth >= settings.leaf_gap) & (depth <= settings.door_max_width + settings.leaf_gap)
-    rows = np.flatnonzero(out & (near.v >= settings.leaf_low) & (near.v <= settings.leaf_high))
+    how far each of ``near``'s points stands in front of it, ``ahead`` whether it stands at least ``leaf_gap``
+    in front and ``tall`` whether it is at a leaf's heights (computed here if not given)."""
+    if ahead is None:
+        ahead = depth >= settings.leaf_gap
+    if tall is None:
+        tall = (near.v >= settings.leaf_low) & (near.v <= settings.leaf_high)
+    out = ahead & (depth <= settings.door_max_width + settings.leaf_gap)
+    rows = np.flatnonzero(out & tall)
     if len(rows) < settings.min_leaf_points:
         return []
     plan = np.column_stack([near.u[rows], depth[rows]])
@@ -74,8 +79,7 @@ def _leaves(near, frame, depth, settings):
     counts = np.bincount(ij[:, 0] * size[1] + ij[:, 1], minlength=size[0] * size[1]).reshape(size)
     grid, _ = ndimage.label(counts >= settings.leaf_cell_points, structure=np.ones((3, 3), bool))
     labels = grid[ij[:, 0], ij[:, 1]]
-    ahead = np.flatnonzero(out)                       # the leaves' columns are looked for among these only
-    ahead_u, ahead_depth, ahead_v = near.u[ahead], depth[ahead], near.v[ahead]
+    columns = None                  # the leaves' columns are looked for among the points in front only
     found = []
     # the groups' points, group by group in their own order: one sort, not a mask per group
     sizes = np.bincount(labels)
@@ -97,6 +101,10 @@ def _leaves(near, frame, depth, settings):
         hinge = float(centre[0] - axis[0] * centre[1] / axis[1])
         length = float((p[:, 1].max()) / axis[1])
         # the leaf stands from the floor to below the head, with nothing above it
+        if columns is None:         # taken once, when a leaf first gets this far
+            picked = np.flatnonzero(out)
+            columns = near.u[picked], depth[picked], near.v[picked]
+        ahead_u, ahead_depth, ahead_v = columns
         column = np.abs(ahead_u - hinge) <= settings.leaf_box + abs(axis[0]) * length
         ends = (ahead_depth[column] >= near_end[1]) & (ahead_depth[column] <= p[:, 1].max())
         v = np.sort(ahead_v[column][ends])
@@ -124,13 +132,12 @@ def find_hidden_doors(near, frame, *, sensor_u=None, settings, faces=None):
     """
     fu, fv = face_points(near, frame, settings=settings) if faces is None else faces
     doors = []
+    tall = (near.v >= settings.leaf_low) & (near.v <= settings.leaf_high)
     for sign, side in ((1.0, "left"), (-1.0, "right")):
         depth = sign * near.n - frame.half
-        # what could stand in front of a doorway: the points ahead of the face at a leaf's heights
-        ahead = np.flatnonzero((depth >= settings.leaf_gap) & (near.v >= settings.leaf_low)
-                               & (near.v <= settings.leaf_high))
-        ahead_u, ahead_depth = near.u[ahead], depth[ahead]
-        for hinge, length, top, rows, slope in _leaves(near, frame, depth, settings):
+        before = depth >= settings.leaf_gap
+        front_of = None             # taken when a leaf first gets that far
+        for hinge, length, top, rows, slope in _leaves(near, frame, depth, settings, ahead=before, tall=tall):
             spans = [(hinge, hinge + length), (hinge - length, hinge)]
             missing = [_missing(fu, fv, a, b, top - settings.recess_bound, settings) for a, b in spans]
             k = int(np.argmax(missing))
@@ -140,6 +147,10 @@ def find_hidden_doors(near, frame, *, sensor_u=None, settings, faces=None):
             if a < 0.0 or b > frame.length:
                 continue
             # furniture in front of the doorway (a bookcase's side looks like a leaf): not a door
+            if front_of is None:    # what could stand in front of a doorway: the points ahead at a leaf's heights
+                ahead = np.flatnonzero(before & tall)
+                front_of = near.u[ahead], depth[ahead]
+            ahead_u, ahead_depth = front_of
             front = ((ahead_depth <= length) & (ahead_u > a) & (ahead_u < b)
                      & (np.abs(ahead_u - hinge - slope * ahead_depth) > settings.leaf_box))
             if front.sum() >= settings.min_leaf_points:

@@ -272,13 +272,16 @@ def _one_station(sensor, ids, rel, az, frames, on_wall, settings, extend):
                 beyond = depth < -(f.half + settings.beyond_margin)
                 # a point deep inside the thickness (a jamb, a sill, the floor in a doorway) was reached
                 # through the near face: its ray entered the opening there
-                entered = ~beyond & (depth < f.half - settings.entry_depth) & (depth > -f.half)
+                # (beyond the far face by a margin of 0 or more is not inside the thickness)
+                entered = (depth < f.half - settings.entry_depth) & (depth > -f.half)
+                if settings.beyond_margin < 0:
+                    entered &= ~beyond
                 # any point between the sensor and the wall hides the wall behind it, however far from it
                 front = ((depth > f.half + settings.shadow_gap) & (depth < f.half + settings.shadow_reach)
                          & (dn * sign < 0))
                 pick = beyond | front | entered
                 chunks.append((r, dn))
-                into += int(np.count_nonzero(beyond | entered))
+                into += int(np.count_nonzero(beyond)) + int(np.count_nonzero(entered))     # disjoint
                 if not pick.any():
                     continue
                 picked = np.flatnonzero(pick)
