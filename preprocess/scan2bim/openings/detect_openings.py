@@ -41,7 +41,7 @@ from .find_hidden_doors import find_hidden_doors
 from .fit_faces import fit_faces
 from .find_holes import THROUGH, face_points, find_holes
 from .measure_openings import Measured, Reveal, measure_opening
-from .project_to_wall import PlanIndex, WallPoints, project_to_wall, wall_frame
+from .project_to_wall import PlanIndex, WallPoints, project_cells, wall_frame
 from .trace_rays import estimate_sensors, sort_stations, trace_rays
 
 log = logging.getLogger(__name__)
@@ -155,14 +155,16 @@ def _near_fitted(points, index, frame, settings):
     One projection serves both: the fitted frame only moves across the wall
     (by at most ``face_search``), so its points are those of a wider band around the nominal one.
     """
-    wide = project_to_wall(points, frame, index=index,
-                           reach=frame.half + settings.swing_reach + 2.0 * settings.face_search)
-    band = np.flatnonzero(np.abs(wide.n) <= frame.half + settings.face_search)
-    fit = fit_faces(WallPoints(wide.u[band], wide.n[band], wide.v[band], wide.rows[band]), frame,
-                    settings=settings)
-    n = wide.n - float((fit.start - frame.start) @ frame.normal)
-    keep = np.flatnonzero(np.abs(n) <= fit.half + settings.swing_reach)
-    return fit, WallPoints(wide.u[keep], n[keep], wide.v[keep], wide.rows[keep])
+    u, n, v, rows, wide = project_cells(points, frame, index=index,
+                                        reach=frame.half + settings.swing_reach + 2.0 * settings.face_search)
+    # positions among the cells' points, taken at once at the end (not first the wide band, then the kept)
+    n_wide = n[wide]
+    band = wide[np.abs(n_wide) <= frame.half + settings.face_search]
+    fit = fit_faces(WallPoints(u[band], n[band], v[band], rows[band]), frame, settings=settings)
+    n_wide -= float((fit.start - frame.start) @ frame.normal)
+    keep = np.flatnonzero(np.abs(n_wide) <= fit.half + settings.swing_reach)
+    near = wide[keep]
+    return fit, WallPoints(u[near], n_wide[keep], v[near], rows[near])
 
 
 def _wall_openings(near, frame, crossing, walls, station, sensors, settings):

@@ -166,6 +166,13 @@ def project_to_wall(points, frame, *, index, reach):
 
     Returns a :class:`WallPoints`; empty arrays when no point is near.
     """
+    u, n, v, rows, keep = project_cells(points, frame, index=index, reach=reach)
+    return WallPoints(u[keep], n[keep], v[keep], rows[keep])
+
+
+def project_cells(points, frame, *, index, reach):
+    """The points of the index cells near ``frame``'s centre-line in its frame: ``u, n, v, rows`` and ``keep``,
+    the positions of those :func:`project_to_wall` returns (to be taken together with further choices)."""
     if index.points is points:
         rows, xy, z = index.near_segment(frame.start, frame.start + frame.direction * frame.length, reach)
     else:
@@ -179,4 +186,4 @@ def project_to_wall(points, frame, *, index, reach):
     v = z - frame.floor
     keep = np.flatnonzero((u >= 0.0) & (u <= frame.length) & (np.abs(n) <= reach) & (v >= 0.0)
                           & (v <= frame.height))
-    return WallPoints(u[keep], n[keep], v[keep], rows[keep])
+    return u, n, v, rows, keep
