@@ -25,3 +25,25 @@ def test_each_station_is_found_above_its_points_whether_the_stations_come_one_af
     # only some rows (a storey's): the others are left out, the points are not copied
     rows = np.flatnonzero(station == 1)
     assert np.allclose(estimate_sensors(points, station, floor=0.0, settings=settings, rows=rows)[1], in_order[1])
+
+
+def test_rays_traced_with_the_stations_sorted_beforehand_are_the_same_as_without():
+    from scan2bim.handoff.model import Wall
+    from scan2bim.openings.project_to_wall import wall_frame
+    from scan2bim.openings.trace_rays import sort_stations, trace_rays
+
+    rng = np.random.default_rng(7)
+    frames = [wall_frame(Wall("W1", "Level 0", (0.0, 1.0), (4.0, 1.0), 0.2, 2.6), floor=0.0),
+              wall_frame(Wall("W2", "Level 0", (4.0, 1.0), (4.0, 5.0), 0.2, 2.6), floor=0.0)]
+    points = rng.uniform([-2.0, -2.0, 0.0], [7.0, 6.0, 2.6], (5000, 3))
+    station = rng.integers(0, 3, len(points))
+    sensors = np.array([[2.0, -1.0, 1.5], [2.0, 3.0, 1.5], [np.nan, np.nan, np.nan]])
+    settings = OpeningSettings(ray_points=2000)
+    stations = sort_stations(points, station=station, sensors=sensors, settings=settings)
+    assert len(stations.ids) == 2                        # the station without a sensor is left out
+    first = trace_rays(points, frames, station=station, sensors=sensors, settings=settings)
+    again = trace_rays(points, frames, station=station, sensors=sensors, settings=settings, stations=stations)
+    assert sum(len(r.u) + len(r.shadow_u) for r in first) > 0
+    for a, b in zip(first, again):
+        for name in ("u", "v", "shadow_u", "shadow_v", "entry_u", "entry_v"):
+            assert np.array_equal(getattr(a, name), getattr(b, name))
