@@ -230,6 +230,20 @@ def _stations(points, rows, station, sensors, floor, settings):
     return sensors, sort_stations(points, station=station, sensors=sensors, settings=settings)
 
 
+def _storey_rows(points, low, high, pool):
+    """The rows of ``points`` from height ``low`` to ``high`` (``None``: all of them), in two halves at once
+    given a pool."""
+    z = points[:, 2]
+    half = len(z) // 2
+    part = lambda s: np.flatnonzero((z[s] >= low) & (z[s] <= high))  # noqa: E731
+    if pool is None:
+        rows = part(slice(None))
+    else:
+        first, second = pool.map(part, [slice(0, half), slice(half, None)])
+        rows = np.concatenate([first, second + half])
+    return None if len(rows) == len(z) else rows
+
+
 def _each(pool, work, items, sizes):
     """``[work(item) for item in items]``, in ``pool``'s threads if given, the largest items first (the
     last thread to finish has a small one left)."""
@@ -272,10 +286,9 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
         return Openings((), (), (), ())
     frames = [wall_frame(w, floor=storey.floor) for w in mine]
     top = max(f.floor + f.height for f in frames)
-    in_storey = (points[:, 2] >= storey.floor - settings.face_outside) & (points[:, 2] <= top + settings.face_outside)
-    # the storey's rows of the points (None: all of them), indexed without a copy
-    rows = None if in_storey.all() else np.flatnonzero(in_storey)
     with ThreadPoolExecutor(max_workers=settings.threads) if settings.threads > 1 else nullcontext() as pool:
+        # the storey's rows of the points (None: all of them), indexed without a copy
+        rows = _storey_rows(points, storey.floor - settings.face_outside, top + settings.face_outside, pool)
         # the sensors are estimated, and each station's points sorted around its sensor, while the points are
         # indexed
         ahead = lambda: _stations(points, rows, station, sensors, storey.floor, settings)  # noqa: E731
