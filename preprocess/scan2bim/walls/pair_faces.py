@@ -204,10 +204,12 @@ def pair_faces(faces, free, interior, *, columns=None, ceiling_seen=None, settin
     walls = []
     for group in sets.subsets():
         group = sorted(group)
+        if any(_wardrobe(g, faces, interior, s, besides=group) for g in group):
+            continue
         if len(group) > 1:
             walls.append(_paired_wall([faces[g] for g in group if role.get(g) == +1],
                                       [faces[g] for g in group if role.get(g) == -1], interior, s))
-        elif group[0] not in furniture and not _wardrobe(group[0], faces, interior, s):
+        elif group[0] not in furniture:
             wall = _single_face_wall(faces[group[0]], free, interior, columns, s)
             if wall is not None:
                 walls.append(wall)
@@ -292,18 +294,19 @@ def reveal_depth(face, body, columns, *, settings=WallSettings()):
     return float(np.quantile(depth, 1.0 - s.reveal_share))
 
 
-def _wardrobe(i, faces, interior, s):
-    """Whether the lone face ``faces[i]`` is the front of tall furniture against an outer wall: a longer
-    parallel face with the outside behind it runs within ``furniture_depth`` of it, along most of its length.
+def _wardrobe(i, faces, interior, s, besides=()):
+    """Whether ``faces[i]`` is a face of tall furniture against an outer wall: a longer parallel face with the
+    outside behind it runs within ``furniture_depth`` of it, along most of its length.
 
-    A wall seen from one side only, that close to the building's outer wall
-    and parallel to it, would be a room too narrow to stand in: it is a
-    cupboard or a bookcase reaching the ceiling.
+    An inside wall that close to the building's outer wall and parallel to it
+    would leave a room too narrow to stand in: it is a cupboard or a bookcase
+    reaching the ceiling (its front alone, or its front and its side panel
+    paired). The faces ``besides`` (the face's own wall) are not compared.
     """
     a = faces[i]
-    for b in faces:
+    for k, b in enumerate(faces):
         gap = b.offset - a.offset
-        if b is a or b.direction != a.direction or b.length < a.length:
+        if b is a or k in besides or b.direction != a.direction or b.length < a.length:
             continue
         if not (s.min_thickness <= abs(gap) <= s.furniture_depth) or _overlap(a, b) < 0.8 * a.length:
             continue

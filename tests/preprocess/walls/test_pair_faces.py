@@ -141,3 +141,21 @@ def test_things_seen_through_an_opening_beyond_the_reveals_do_not_deepen_the_wal
     n = len(xy)
     cols = Columns(xy, np.full(n, 5), np.zeros(n), np.full(n, 2.0), np.full(n, 9), np.zeros(n, dtype=bool))
     assert reveal_depth(face, +1.0, cols) == pytest.approx(0.30, abs=0.02)
+
+
+@pytest.mark.parametrize("front, is_wall", [(4.2, False), (2.4, True)])
+def test_a_paired_cupboard_before_an_outer_wall_is_no_wall_but_a_partition_further_in_is(front, is_wall):
+    from scan2bim.walls.find_wall_planes import Face
+    from scan2bim.walls.plan_raster import Raster
+    inside = Raster(0.0, 0.0, 0.1, np.zeros((100, 100), dtype=bool))
+    inside.values[:50, :] = True                     # the building lies at x < 5
+    ceiling = Raster(0.0, 0.0, 0.05, np.zeros((200, 200), dtype=bool))   # nothing seen free between faces
+    free = Raster(0.0, 0.0, 0.05, np.zeros((200, 200), dtype=bool))
+    free.values[:99, :] = True                       # the floor is seen in the room up to the wall ...
+    free.values[int(front / 0.05):int((front + 0.45) / 0.05) + 1, :] = False     # ... but not under the pair
+    wall = Face(0, 0.0, 5.0, 0.0, 5.0, 1.0, 2.6, 0.05, 1.0, 250)
+    near = Face(0, 0.0, front, 1.0, 3.2, 1.0, 2.6, 0.05, 1.0, 110)          # two faces 0.45 m apart
+    far = Face(0, 0.0, front + 0.45, 1.5, 2.6, 1.0, 2.6, 0.05, 1.0, 55)
+    walls = pair_faces([near, far, wall], free, inside, ceiling_seen=ceiling)
+    assert [w.exterior for w in walls].count(True) == 1
+    assert sum(not w.exterior for w in walls) == (1 if is_wall else 0)
