@@ -69,7 +69,7 @@ def test_a_real_room_scan_gives_its_floor_ceiling_and_a_closed_ring_of_walls(rea
     (room,) = handoff.rooms                                    # the exterior walls close around one room
     assert 40.0 < room.area < 55.0
     exterior = [w for w in handoff.walls if w.exterior]
-    assert len(exterior) == 4
+    assert len(exterior) == 4 and len(handoff.walls) == 4     # and no bookcase or cupboard taken for a wall
     grown = Polygon(room.outline).buffer(0.8)                  # nothing from the points seen through openings
     assert all(grown.contains(Point(p)) for w in handoff.walls for p in (w.start, w.end))
 
