@@ -46,3 +46,32 @@ def test_a_cloud_with_one_wall_is_refused(tmp_path):
     np.savetxt(path, np.concatenate([floor, ceiling, wall]), fmt="%.4f")
     with pytest.raises(InsufficientPointsError, match="found 1 wall"):
         run_pipeline([path], settings=load_settings(), levels=parse_levels("0.0:2.7"), progress=False)
+
+
+def test_the_sample_scan_tilted_by_a_degree_and_a_half_gives_the_same_walls_once_levelled(tmp_path):
+    """A tripod not levelled: the whole scan leans 1.5°; the run levels it and the walls still match the truth."""
+    import laspy
+    from scipy.spatial.transform import Rotation
+
+    from scan2bim.evaluate.evaluate_handoff import evaluate_handoffs
+    from scan2bim.handoff import read_handoff
+    from tests.conftest import SAMPLES
+
+    las = laspy.read(SAMPLES / "scan" / "cloud.laz")
+    xyz = np.c_[las.x, las.y, las.z]
+    truth = read_handoff(SAMPLES / "scan" / "truth")
+    level = run_pipeline([SAMPLES / "scan" / "cloud.laz"], settings=load_settings(), progress=False).handoff
+    # The scan leans about the run's local origin: levelling turns it back about that point, so the floor keeps
+    # its elevation there (about another point it would rise or fall by the tilt times the distance).
+    pivot = np.asarray(level.manifest.origin)
+    turn = Rotation.from_rotvec(np.radians(1.5) * np.array([0.6, 0.8, 0.0]))
+    tilted = turn.apply(xyz - pivot) + pivot
+    path = tmp_path / "tilted.xyz"
+    np.savetxt(path, tilted[::3], fmt="%.4f")
+    result = run_pipeline([path], settings=load_settings(), progress=False)
+    assert result.handoff.manifest.origin == level.manifest.origin and level.manifest.rotation is None
+    rotation = np.asarray(result.handoff.manifest.rotation)
+    assert abs(np.degrees(np.arccos(rotation[2, 2])) - 1.5) < 0.1
+    scores = evaluate_handoffs(truth, result.handoff)
+    assert scores.walls.completeness > 0.97 and scores.walls.correctness > 0.97
+    assert scores.levels.floor_max_error < 0.03
