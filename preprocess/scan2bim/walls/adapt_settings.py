@@ -40,7 +40,11 @@ def adapt_settings(settings, spacing):
     ``f`` and the separation of dominant directions with ``f²`` (one noisy wall
     must not split into near-duplicate directions); the floor and ceiling
     bands grow with ``f`` too (a sparse scan is often a hand-held one, not
-    quite level).
+    quite level). The tops of a sparse scan's walls lean out of their cells
+    and its pieces of one wall lie further apart, so ``top_search`` and
+    ``merge_offset`` grow with ``f²``; it sees less of its corners
+    (``exterior_extension`` grows with ``f``), and its far walls are taken from
+    the footprint's edge (``edge_faces``).
 
     >>> s = adapt_settings(WallSettings(), 0.036)
     >>> round(s.voxel_size, 3), s.min_column_bins, round(s.direction_separation, 1)
@@ -58,7 +62,8 @@ def adapt_settings(settings, spacing):
         s, voxel_size=s.voxel_size * f, normal_radius=s.normal_radius * f, face_band=s.face_band * f,
         max_face_gap=s.max_face_gap * f, top_band=s.top_band * f, top_search=s.top_search * f * f,
         merge_offset=s.merge_offset * f * f, exterior_extension=s.exterior_extension * f,
-        edge_faces="always" if s.edge_faces == "sparse" else s.edge_faces, reveal_gap=s.reveal_gap * f, isolation_radius=s.isolation_radius * f,
+        edge_faces="always" if s.edge_faces == "sparse" else s.edge_faces, reveal_gap=s.reveal_gap * f,
+        isolation_radius=s.isolation_radius * f,
         direction_separation=max(min(s.direction_separation * f * f, s.max_adapt_separation), s.direction_separation),
         direction_tolerance=max(min(s.direction_tolerance * f, s.max_adapt_tolerance), s.direction_tolerance),
         surface_band=s.surface_band * f, min_column_bins=max(2, int(round(s.min_column_bins / f))),

@@ -218,8 +218,8 @@ def clean_storey(points, floor, ceiling, *, sensors=None, settings=WallSettings(
     density = count_points(columns.xy, fine, weights=columns.weight)
     log.debug("storey %.2f..%.2f: %d points, %d in the wall slice, %d columns", floor, ceiling, points_in,
               len(wall_pts), len(columns))
-    return CleanStorey(float(floor), float(ceiling), columns, inside_r, interior_r, free, floor_seen, ceiling_seen, density,
-                       points_in, int(len(wall_pts)))
+    return CleanStorey(float(floor), float(ceiling), columns, inside_r, interior_r, free, floor_seen, ceiling_seen,
+                       density, points_in, int(len(wall_pts)))
 
 
 def _drop_isolated(columns, settings):

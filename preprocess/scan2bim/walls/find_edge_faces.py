@@ -6,7 +6,8 @@ wall is seen as a few scan lines, scattered by range noise, that do not make a
 face of their own; its ceiling edge still does. Where a long straight stretch
 of the footprint's edge along one of the storey's directions has no face on
 it, but wall-slice columns stand along it and the outside lies beyond it, it
-becomes a face at the columns' median offset. Only the directions that carry
+becomes a face where those columns stand (the wall behind the furniture
+along it: see ``edge_quantile``). Only the directions that carry
 a long face already are searched (a ragged edge along a minor direction is
 no wall). Faces already found are left as they are.
 """
