@@ -15,8 +15,8 @@ import numpy as np
 from scipy import ndimage
 
 from .plan_raster import Raster, count_points, grid_for, grid_over, labels_under
-from .trace_footprint import trace_footprint
 from .settings import WallSettings
+from .trace_footprint import trace_footprint
 
 log = logging.getLogger(__name__)
 
@@ -81,11 +81,12 @@ def _footprint(ceiling_xy, grid, settings, sensors=None):
         big = np.flatnonzero(areas >= settings.min_ceiling_area) + 1
         stood = labels_under(labels, grid, sensors) if settings.footprint_stations else None
         if stood is not None and len(stood):
-            big = np.intersect1d(big, stood)
-            if len(big) < count:
+            held = np.intersect1d(big, stood)
+            if len(held) < len(big):
                 log.info("footprint: %d part(s) of the seen ceiling with no sensor under them left out (rooms "
                          "seen only through an opening; [walls] footprint_stations = false keeps them)",
-                         count - len(big))
+                         len(big) - len(held))
+            big = held
         filled = np.isin(labels, big) if len(big) else labels == (np.argmax(areas) + 1)
     grown = filled
     if settings.footprint_margin > 0:

@@ -1,8 +1,8 @@
 """Drop the faces of furniture: vertical, but not floor to ceiling, and in front of a wall.
 
 A face only a hand or two tall (a beam or a lamp under the ceiling, a table's
-edge) is no wall at all. A wall face reaches the ceiling along most of its length (above a door or a
-window its lintel does). A cabinet, a desk or a wardrobe does not; it stands in
+edge) is no wall at all. A wall face reaches the ceiling along most of its
+length (above a door or a window its lintel does). A cabinet, a desk or a wardrobe does not; it stands in
 front of a parallel wall face, or touches one with its side. A face that stops
 short but stands free and tall is kept: a wall that does not reach the ceiling.
 """
@@ -94,11 +94,11 @@ def drop_furniture(faces, *, floor, floor_seen=None, free=None, settings=WallSet
     ()
     """
     s = settings
-    shallow = [f for f in faces if f.top - f.bottom < s.min_face_height]
-    if shallow:
-        log.debug("%d faces shallower than %.2f m (beams, lamps, table edges) left out", len(shallow),
+    deep = [f for f in faces if f.top - f.bottom >= s.min_face_height]
+    if len(deep) < len(faces):
+        log.debug("%d faces shallower than %.2f m (beams, lamps, table edges) left out", len(faces) - len(deep),
                   s.min_face_height)
-        faces = [f for f in faces if f.top - f.bottom >= s.min_face_height]
+    faces = deep
     full = [f for f in faces if is_full_height(f, settings=s)]
     kept = []
     for f in faces:

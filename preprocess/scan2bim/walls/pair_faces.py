@@ -33,6 +33,12 @@ def _share(raster, face, offset, ts, *, outside):
     return float(np.mean(raster.sample(pts, outside=outside))) if len(ts) else 0.0
 
 
+def _outside_behind(interior, face, side, ts, s):
+    """Share of the samples ``ts`` along ``face`` where the point ``exterior_thickness + free_probe`` behind it
+    (on ``side``, +1 or -1 along its normal) lies outside the building: the face's back is the outside."""
+    return 1.0 - _share(interior, face, face.offset + side * (s.exterior_thickness + s.free_probe), ts, outside=False)
+
+
 def _strip_free_share(free, a, b, ts, *, whole_cells, margin=0.0):
     """Share of the samples ``ts`` along the strip between faces ``a`` and ``b`` that ``free`` marks free.
 
@@ -231,8 +237,7 @@ def _in_front_of_exterior(i, j, faces, interior, s):
         if full.top_share < s.min_top_coverage or short_face.top_share >= s.min_top_coverage:
             continue
         ts = _samples(max(full.t0, short_face.t0), min(full.t1, short_face.t1), s.coverage_step)
-        beyond = full.offset + away * (s.exterior_thickness + s.free_probe)
-        if 1.0 - _share(interior, full, beyond, ts, outside=False) > 0.5:
+        if _outside_behind(interior, full, away, ts, s) > 0.5:
             return short
     return None
 
@@ -296,7 +301,7 @@ def reveal_depth(face, body, columns, *, settings=WallSettings()):
 
 def _wardrobe(i, faces, interior, s, besides=()):
     """Whether ``faces[i]`` is a face of tall furniture against an outer wall: a longer parallel face with the
-    outside behind it runs within ``furniture_depth`` of it, along most of its length.
+    outside behind it runs within ``furniture_depth`` of it, along ``furniture_overlap`` of its length.
 
     An inside wall that close to the building's outer wall and parallel to it
     would leave a room too narrow to stand in: it is a cupboard or a bookcase
@@ -308,11 +313,10 @@ def _wardrobe(i, faces, interior, s, besides=()):
         gap = b.offset - a.offset
         if b is a or k in besides or b.direction != a.direction or b.length < a.length:
             continue
-        if not (s.min_thickness <= abs(gap) <= s.furniture_depth) or _overlap(a, b) < 0.8 * a.length:
+        if not (s.min_thickness <= abs(gap) <= s.furniture_depth) or _overlap(a, b) < s.furniture_overlap * a.length:
             continue
         ts = _samples(max(a.t0, b.t0), min(a.t1, b.t1), s.coverage_step)
-        beyond = b.offset + np.sign(gap) * (s.exterior_thickness + s.free_probe)
-        if 1.0 - _share(interior, b, beyond, ts, outside=False) > 0.5:
+        if _outside_behind(interior, b, np.sign(gap), ts, s) > 0.5:
             return True
     return False
 
@@ -323,9 +327,7 @@ def _single_face_wall(face, free, interior, columns, s):
     free_lo = _share(free, face, face.offset - probe, ts, outside=False)
     free_hi = _share(free, face, face.offset + probe, ts, outside=False)
     body = +1.0 if free_hi < free_lo else -1.0
-    reach = s.exterior_thickness + probe
-    outside = 1.0 - _share(interior, face, face.offset + body * reach, ts, outside=False)
-    exterior = outside > 0.5
+    exterior = _outside_behind(interior, face, body, ts, s) > 0.5
     if not exterior and face.length < s.min_single_length:
         return None
     width = s.exterior_thickness if exterior else s.interior_thickness

@@ -133,6 +133,9 @@ class WallSettings:
                                            "it is at least this tall (m) and stands free.", low=0.1, high=5.0)
     furniture_depth: float = setting(1.0, "A face that stops short and stands within this (m) in front of a "
                                      "parallel full-height face is furniture.", low=0.0, high=5.0)
+    furniture_overlap: float = setting(0.8, "A face reaching the ceiling within furniture_depth of a longer outer "
+                                       "wall face, along this share of its length, is tall furniture (a bookcase, a "
+                                       "cupboard), not an inside wall.", low=0.0, high=1.0)
     min_floor_share: float = setting(0.3, "... and the floor was seen on both sides of it along at least this "
                                      "share of its length.", low=0.0, high=1.0)
     # pair_faces or trace_regions
