@@ -219,11 +219,17 @@ def refine_directions(xy, faces, directions, *, settings=WallSettings()):
     """
     s = settings
     sums = np.zeros((len(directions), 2))
+    along = {}          # per face angle: the cells' positions along it, sorted, and their order
     for f in faces:
         if f.length < s.refine_length:
             continue
-        t = xy @ f.along
-        span = xy[(t >= f.t0) & (t <= f.t1)]
+        if f.angle not in along:
+            t = xy @ f.along
+            order = np.argsort(t, kind="stable")
+            along[f.angle] = (t[order], order)
+        t, order = along[f.angle]
+        lo, hi = np.searchsorted(t, f.t0, side="left"), np.searchsorted(t, f.t1, side="right")
+        span = xy[np.sort(order[lo:hi])]      # the cells within the face's length, in their own order
         normal, centre, near = f.angle, f.point(0.5 * (f.t0 + f.t1)), span[:0]
         for _ in range(s.refine_rounds):     # the band follows the line as its angle is corrected
             n = np.array([np.cos(normal), np.sin(normal)])
