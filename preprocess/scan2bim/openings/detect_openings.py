@@ -230,18 +230,18 @@ def _stations(points, rows, station, sensors, floor, settings):
     return sensors, sort_stations(points, station=station, sensors=sensors, settings=settings)
 
 
-def _storey_rows(points, low, high, pool):
-    """The rows of ``points`` from height ``low`` to ``high`` (``None``: all of them), in two halves at once
-    given a pool."""
+def _storey_rows(points, low, high, *, slabs=(), band=0.0):
+    """The rows of ``points`` from height ``low`` to ``high``, and those of them farther than ``band`` from
+    every height in ``slabs`` (the floor and ceiling: the walls' points without the slabs'); ``None`` for all
+    the rows. One thread: two halves at once were slower (the work is memory-bound)."""
     z = points[:, 2]
-    half = len(z) // 2
-    part = lambda s: np.flatnonzero((z[s] >= low) & (z[s] <= high))  # noqa: E731
-    if pool is None:
-        rows = part(slice(None))
-    else:
-        first, second = pool.map(part, [slice(0, half), slice(half, None)])
-        rows = np.concatenate([first, second + half])
-    return None if len(rows) == len(z) else rows
+    inside = (z >= low) & (z <= high)
+    off = inside.copy()
+    if band > 0.0:
+        for h in slabs:
+            off &= np.abs(z - h) > band
+    rows, walls = np.flatnonzero(inside), np.flatnonzero(off)
+    return (None if len(rows) == len(z) else rows), (None if len(walls) == len(z) else walls)
 
 
 def _each(pool, work, items, sizes):
@@ -288,12 +288,13 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
     top = max(f.floor + f.height for f in frames)
     with ThreadPoolExecutor(max_workers=settings.threads) if settings.threads > 1 else nullcontext() as pool:
         # the storey's rows of the points (None: all of them), indexed without a copy
-        rows = _storey_rows(points, storey.floor - settings.face_outside, top + settings.face_outside, pool)
+        rows, wall_rows = _storey_rows(points, storey.floor - settings.face_outside, top + settings.face_outside,
+                                       slabs=(storey.floor, storey.ceiling), band=settings.slab_band)
         # the sensors are estimated, and each station's points sorted around its sensor, while the points are
         # indexed
         ahead = lambda: _stations(points, rows, station, sensors, storey.floor, settings)  # noqa: E731
         known = pool.submit(ahead) if pool is not None else None
-        index = PlanIndex(points, cell=settings.index_cell, rows=rows)
+        index = PlanIndex(points, cell=settings.index_cell, rows=wall_rows)
         sensors, stations = known.result() if known is not None else ahead()
         # the faces where the points are: openings are measured in these frames, placed on the walls' own lines
         fitted, nears = zip(*_each(pool, lambda f: _near_fitted(points, index, f, settings), frames,

@@ -19,6 +19,9 @@ class OpeningSettings:
     # project_to_wall
     index_cell: float = setting(0.5, "Plan cell (m) of the index used to gather the points near each wall.",
                                 low=0.1, high=10.0)
+    slab_band: float = setting(0.02, "Points this near (m) the storey's floor or ceiling are the slabs, not the "
+                               "walls: they are left out of the points gathered near each wall (rays still reach "
+                               "them). 0 keeps them.", low=0.0, high=0.2)
     face_inside: float = setting(0.015, "Points this far (m) behind a wall face (into the wall) still count as "
                                  "the face; deeper ones are reveals, recessed door leaves or the hole.",
                                  low=0.002, high=0.1)

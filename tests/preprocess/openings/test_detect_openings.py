@@ -1,4 +1,6 @@
 """The openings stage on small synthetic walls: openings have rays through them, shadows do not."""
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -190,3 +192,24 @@ def test_a_doorway_seen_from_far_past_door_leaves_standing_in_a_corridor_is_stil
     (d,) = doors
     assert abs(d.position[0] - 2.55) <= 0.35          # where the doorway is (evaluate's matching radius)
     assert d.height >= 1.8 and d.width <= 1.1 + 0.03   # a door's height; no wider than the doorway
+
+
+def test_leaving_the_floor_and_ceiling_out_of_the_walls_points_gives_the_same_openings():
+    # the doorway at a corridor's end with its floor and ceiling scanned up to the wall: the slabs' points are
+    # left out of what is gathered near the wall (the speed-up), and the door found is the same
+    sensor = np.array([2.5, 6.0, 1.5])
+    doorway = (2.0, 3.1, 2.1)
+    rects = [(1, HALF, (0.0, doorway[0]), (0.0, HEIGHT)), (1, HALF, (doorway[1], 5.0), (0.0, HEIGHT)),
+             (1, HALF, doorway[:2], (doorway[2], HEIGHT)),
+             (2, 0.0, (-20.0, 25.0), (-40.0, -HALF)),
+             (2, 0.0, (0.0, 5.0), (HALF, 7.0)), (2, HEIGHT, (0.0, 5.0), (HALF, 7.0))]
+    points = cast_rays(sensor, rects, step_deg=0.4, azimuths=(-150, -30), elevations=(-70, 70))
+    found = [detect_openings(points, [host_wall(exterior=True)], STOREY, station=np.zeros(len(points), dtype=np.int32),
+                             sensors=sensor[None], settings=replace(SETTINGS, slab_band=band))
+             for band in (0.0, SETTINGS.slab_band)]
+    (kept,), (left_out,) = (doors for _, doors in found)
+    assert SETTINGS.slab_band > 0.0
+    assert abs(kept.position[0] - 2.55) <= 0.05 and abs(kept.height - 2.1) <= 0.05   # points 4 cm apart
+    assert left_out.width == pytest.approx(kept.width, abs=0.005)
+    assert left_out.height == pytest.approx(kept.height, abs=0.005)
+    assert left_out.position == pytest.approx(kept.position, abs=0.005)
