@@ -3,7 +3,9 @@
 1. The ``large`` simulator preset (about 15 million points) from file to
    hand-off: seconds per million input points (target < 1 on 2 cores).
 2. The peak memory of that run per input point (target < 200 bytes).
-3. A 100 million point LAS file, made by tiling the large scan side by side and
+3. What the openings add to that run: the openings stage's seconds against
+   the other stages' (target <= 25 %).
+4. A 100 million point LAS file, made by tiling the large scan side by side and
    written in chunks: the run's peak memory (target <= 8 GB). Each copy's
    stations get their own ``point_source_id``, as in one scan of a bigger
    building where every station sees its own part: copies sharing stations
@@ -54,6 +56,26 @@ def _timed_run(cloud, out, *extra):
     if child.returncode != 0:
         raise RuntimeError("scan2bim run failed on %s:\n%s" % (cloud, err[-2000:]))
     return seconds, usage.ru_maxrss * 1024, text
+
+
+def stage_seconds(table):
+    """Seconds per stage name, summed over levels, from the stage table ``scan2bim run --profile`` prints.
+
+    >>> stage_seconds("stage  level  seconds  in  out\\nread  -  2.50  0  9\\ndetect_openings  Level 0  0.50  9  3\\n"
+    ...               "detect_openings  Level 1  0.25  9  1\\ntotal 3.25 s")
+    {'read': 2.5, 'detect_openings': 0.75}
+    """
+    out = {}
+    for line in table.splitlines():
+        parts = line.split()
+        if len(parts) < 5 or parts[0] in ("stage", "total"):
+            continue
+        try:
+            seconds = float(parts[-3])
+        except ValueError:
+            continue
+        out[parts[0]] = out.get(parts[0], 0.0) + seconds
+    return out
 
 
 def _points_in(path):
@@ -126,6 +148,12 @@ def run(args):
     print("(1) large preset: %d points in %.1f s = %.2f s per million points (target < 1.0)"
           % (n, seconds, seconds / n * 1e6))
     print("(2) peak memory %.0f MB = %.0f bytes per input point (target < 200)" % (peak / 2**20, peak / n))
+    stages = stage_seconds(out)
+    openings = stages.get("detect_openings", 0.0)
+    rest = sum(stages.values()) - openings
+    if rest > 0:
+        print("(3) openings: %.2f s against %.2f s for the other stages = %.0f %% added (target <= 25 %%)"
+              % (openings, rest, 100.0 * openings / rest))
     if args.skip_tiled:
         return 0
     tiled = work / "tiled.las"
@@ -140,6 +168,6 @@ def run(args):
     spec = ",".join("%.4f:%.4f" % (lv["elevation"], lv["height"]) for lv in levels)
     seconds, peak, out = _timed_run(tiled, work / "tiled_out", "--levels", spec)
     print(out.rstrip())
-    print("(3) %d point LAS: %.1f s (%.2f s per million), peak memory %.2f GB (target <= 8 GB)"
+    print("(4) %d point LAS: %.1f s (%.2f s per million), peak memory %.2f GB (target <= 8 GB)"
           % (m, seconds, seconds / m * 1e6, peak / 2**30))
     return 0

@@ -1,9 +1,15 @@
-"""The benchmark's tiled LAS file: copies side by side, each with its own stations."""
+"""The benchmark's tiled LAS file: copies side by side, each with its own stations; the stage times it reads."""
+import io
+from types import SimpleNamespace
+
 import laspy
 import numpy as np
+import pytest
 
-from scan2bim.cli.benchmark_command import TILED_BY, tile_las
+from scan2bim.cli.benchmark_command import TILED_BY, stage_seconds, tile_las
+from scan2bim.cli.run_command import print_profile
 from scan2bim.io.read_cloud import read_clouds
+from scan2bim.pipeline.run_pipeline import StageRecord
 
 
 def _scan(path, n=3_000):
@@ -31,3 +37,14 @@ def test_each_tiled_copy_has_its_own_stations_beside_the_others(tmp_path):
         assert set(ids[copy == k].tolist()) <= {3 * k, 3 * k + 1, 3 * k + 2}
     # read back, the copies are eight stations (the half copy holds two), not three seen in three places
     assert len(np.unique(read_clouds(target, progress=False).station)) == 8
+
+
+def test_the_stage_times_are_read_back_from_the_table_a_run_prints_summed_over_levels():
+    records = (StageRecord("read", None, 3.25, 0, 100), StageRecord("detect_openings", "Level 0", 0.5, 100, 4),
+               StageRecord("clean_storey", "Level 1", 1.0, 100, 50),
+               StageRecord("detect_openings", "Level 1", 0.75, 100, 2))
+    result = SimpleNamespace(stages=records, handoff=SimpleNamespace(manifest=SimpleNamespace(sources=())))
+    table = io.StringIO()
+    print_profile(result, 5.5, file=table)
+    seconds = stage_seconds(table.getvalue())
+    assert seconds == pytest.approx({"read": 3.25, "detect_openings": 1.25, "clean_storey": 1.0})
