@@ -291,14 +291,14 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
         rows, wall_rows = _storey_rows(points, storey.floor - settings.face_outside, top + settings.face_outside,
                                        slabs=(storey.floor, storey.ceiling), band=settings.slab_band)
         # the sensors are estimated, and each station's points sorted around its sensor, while the points are
-        # indexed
+        # indexed and the walls' points gathered (in the pool's other thread, and in this one once it is free)
         ahead = lambda: _stations(points, rows, station, sensors, storey.floor, settings)  # noqa: E731
         known = pool.submit(ahead) if pool is not None else None
         index = PlanIndex(points, cell=settings.index_cell, rows=wall_rows)
-        sensors, stations = known.result() if known is not None else ahead()
         # the faces where the points are: openings are measured in these frames, placed on the walls' own lines
         fitted, nears = zip(*_each(pool, lambda f: _near_fitted(points, index, f, settings), frames,
                                    [f.length for f in frames]))
+        sensors, stations = known.result() if known is not None else ahead()
         crossings = trace_rays(points, fitted, station=station, sensors=sensors, settings=settings,
                                extend=settings.max_fragment_gap, pool=pool, stations=stations)
         found = _each(pool, lambda w: _wall_openings(*w, mine, station, sensors, settings),
