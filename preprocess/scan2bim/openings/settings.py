@@ -155,3 +155,12 @@ class OpeningSettings:
                               "face (frames and casings are nearer).", low=0.0, high=0.5)
     leaf_reach: float = setting(0.8, "... up to this share of the door's width in front of the face.",
                                 low=0.1, high=1.0)
+    # adapt_openings
+    adapt_to_spacing: bool = setting(True, "Scale the cells, bands and point counts above for a scan sparser than "
+                                     "reference_spacing between points (the spacing the wall stage measures).")
+    reference_spacing: float = setting(0.015, "Spacing (m) between neighbouring points the defaults suit.",
+                                       low=0.001, high=1.0)
+    max_adapt_scale: float = setting(4.0, "Largest factor by which the settings are scaled for a sparse scan.",
+                                     low=1.0, high=20.0)
+    min_adapt_count: int = setting(3, "Point and ray counts scaled down for a sparse scan keep at least this "
+                                   "many (fewer measure nothing).", low=1, high=100)

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from .. import __version__
 from ..errors import InsufficientPointsError
 from ..handoff.model import Handoff, Level, Manifest
+from ..openings.adapt_openings import adapt_opening_settings
 from ..walls.adapt_settings import adapt_settings, point_spacing
 from ..walls.clean_storey import clean_storey
 from ..walls.drop_furniture import drop_furniture
@@ -106,7 +107,7 @@ def _storey_walls(points, storey, settings, stages, first_id, sensors=None):
     walls = stages.run("measure_walls", name, len(lines), measure_walls, lines, level=name, floor=storey.floor,
                        ceiling=storey.ceiling, settings=ws, first_id=first_id)
     view = StoreyView(name, storey.floor, storey.ceiling, clean.density)
-    return walls, view
+    return walls, view, spacing
 
 
 def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
@@ -156,9 +157,10 @@ def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
         levels = stages.run("detect_levels", None, len(points), detect_levels, points,
                             settings=settings.get("levels"), source=names, sensors=sensors)
     ws = settings.get("walls")
-    walls, views = [], []
+    walls, views, spacings = [], [], []
     for storey in tqdm(levels, desc="walls", unit="storey", disable=not progress, leave=False):
-        found, view = _storey_walls(points, storey, ws, stages, 1, sensors)
+        found, view, spacing = _storey_walls(points, storey, ws, stages, 1, sensors)
+        spacings.append(spacing)
         if not found:
             log.warning("%s (floor z=%.2f): no walls found", storey.name, storey.floor)
         walls.extend(found)
@@ -173,9 +175,13 @@ def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
     # --- openings (issue 5, scan2bim.openings) plug in here: -------------------------------------
     from ..openings.detect_openings import detect_openings
     windows, doors = [], []
-    for storey in levels:
+    for storey, spacing in zip(levels, spacings):
+        opening_settings = adapt_opening_settings(settings.get("openings"), spacing)
+        if opening_settings != settings.get("openings"):
+            log.info("%s: points %.3f m apart: opening cells of %.3f m", storey.name, spacing,
+                     opening_settings.cell)
         found = stages.run("detect_openings", storey.name, len(points), detect_openings, points, walls, storey,
-                           station=cloud.station, sensors=sensors, settings=settings.get("openings"),
+                           station=cloud.station, sensors=sensors, settings=opening_settings,
                            first_ids=(len(windows) + 1, len(doors) + 1),
                            count=lambda r: len(r.windows) + len(r.doors))
         windows.extend(found.windows)

@@ -1,0 +1,66 @@
+"""Adapt the openings settings to a sparse scan, as the wall stage adapts its own.
+
+The defaults suit a scan reduced to about ``reference_spacing`` between points.
+A sparser scan (a few centimetres between points, as from a tilting line
+scanner) leaves most of the 4 cm face cells empty, so every face would be
+full of holes; its few rays through an opening fall short of counts meant for
+a dense scan; and its faces are noisier, so a face's points spread deeper
+than a dense scan's. The pipeline measures the spacing once, for the wall
+stage (:func:`~scan2bim.walls.adapt_settings.point_spacing`), and passes it here.
+"""
+from dataclasses import replace
+
+import numpy as np
+
+from .settings import OpeningSettings
+
+
+def adapt_opening_settings(settings, spacing):
+    """``settings`` scaled for a scan whose points lie ``spacing`` apart (unchanged when dense enough).
+
+    With ``f = spacing / reference_spacing`` (at most ``max_adapt_scale``):
+
+    * lengths that must hold a few points grow with ``f``: the face cells
+      (``cell``), the blocks that measure a face's spacing, the largest gap
+      closed in a face (``max_closing``) and the gap between rays of one
+      opening (``seed_gap``);
+    * depths grow with ``f``: a sparse face is noisier, so its points spread
+      deeper in front of and behind it (``face_inside``, ``face_outside``),
+      its fitted face moves further (``face_search``), and the margins that
+      tell a ray through the wall (``beyond_margin``) or a shadow
+      (``shadow_gap``) from the face's own noise grow too;
+    * counts of points on an area fall with ``f²`` (``min_face_points``,
+      ``min_reveal_points``, ``min_leaf_points``), counts along a line with
+      ``f`` (``min_edge_points``, the rows of an edge). The rays that must pass
+      through a hole fall with ``f`` only, not ``f²``: a sparse scan's few stray
+      rays through gaps between its face points must not make an opening
+      (every count keeps at least ``min_adapt_count``).
+
+    Examples
+    --------
+    >>> s = adapt_opening_settings(OpeningSettings(), 0.045)
+    >>> round(s.cell, 3), round(s.face_inside, 3), s.min_through_rays, s.min_face_points
+    (0.12, 0.045, 4, 22)
+    >>> adapt_opening_settings(OpeningSettings(), 0.01) == OpeningSettings()
+    True
+    >>> off = OpeningSettings(adapt_to_spacing=False)
+    >>> adapt_opening_settings(off, 0.045) == off
+    True
+    """
+    s = settings
+    if not s.adapt_to_spacing or not np.isfinite(spacing) or spacing <= s.reference_spacing:
+        return s
+    f = min(spacing / s.reference_spacing, s.max_adapt_scale)
+    def area(count):
+        return max(s.min_adapt_count, int(round(count / (f * f))))
+
+    def line(count):
+        return max(s.min_adapt_count, int(round(count / f)))
+
+    return replace(
+        s, cell=s.cell * f, spacing_block=s.spacing_block * f, max_closing=s.max_closing * f,
+        seed_gap=s.seed_gap * f, face_inside=s.face_inside * f, face_outside=s.face_outside * f,
+        face_search=s.face_search * f, beyond_margin=s.beyond_margin * f, shadow_gap=s.shadow_gap * f,
+        min_face_points=area(s.min_face_points), min_reveal_points=area(s.min_reveal_points),
+        min_leaf_points=area(s.min_leaf_points), min_edge_points=line(s.min_edge_points),
+        min_through_rays=line(s.min_through_rays))
