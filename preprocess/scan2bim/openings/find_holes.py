@@ -148,6 +148,23 @@ def _close_sparse(solid, counts, settings):
     return out
 
 
+def _niche(near, frame, through, shape, settings):
+    """Cells of a niche: a patch of points inside the wall's thickness, above the floor, that no ray passed.
+
+    A recessed panel or a niche (a plane some centimetres behind the face) hides the face as an opening
+    does, but it is wall: its cells, in patches at least ``min_niche`` wide and high, are not holes, and
+    an opening beside it does not grow into it. Reveals, sills and a doorway's floor are narrower strips
+    (or lie on the floor) and stay open.
+    """
+    size = int(math.ceil(settings.min_niche / settings.cell / 2.0))
+    if size <= 0:
+        return np.zeros(shape, dtype=bool)
+    _, _, inner = face_masks(near, frame, settings=settings)
+    inner &= near.v > settings.door_max_sill
+    counts = _raster(near.u[inner], near.v[inner], shape, settings.cell)
+    return _open(_close_sparse(counts > 0, counts, settings) & (through == 0), size)
+
+
 def _seen_through(views, shape, settings):
     """Cells where a station's rays toward the wall returned nothing: it looked through an opening there.
 
@@ -231,9 +248,12 @@ def find_holes(near, rays, frame, *, settings, faces=None):
     inside = (su >= 0) & (su <= frame.length) & (sv >= 0) & (sv <= frame.height)
     shadows = _raster(su[inside], sv[inside], shape, cell)
     hidden = _close_sparse(shadows > 0, shadows, settings) & (through == 0) & (entries == 0)
-    open_cells = ~solid
+    niche = _niche(near, frame, through, shape, settings)
+    open_cells = ~solid & ~niche
     holes = []
     grow = int(math.ceil(settings.seed_gap / cell))
+    if niche.any():
+        entries[_grow(niche, grow)] = 0         # a niche's own points, where they thin out at its edges
     seeds = ((through > 0) | (entries > 0)) & open_cells
     if grow > 0 and seeds.any():
         seeds = _grow(seeds, grow) & open_cells

@@ -164,3 +164,7 @@ class OpeningSettings:
                                      low=1.0, high=20.0)
     min_adapt_count: int = setting(3, "Point and ray counts scaled down for a sparse scan keep at least this "
                                    "many (fewer measure nothing).", low=1, high=100)
+    min_niche: float = setting(0.4, "A patch of points inside a wall's thickness, above the floor and without "
+                               "rays through it, at least this wide and high (m) is a niche or a recessed "
+                               "panel: wall, not a hole an opening may grow into. 0 turns this off.",
+                               low=0.0, high=5.0)

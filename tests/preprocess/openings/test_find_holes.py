@@ -39,3 +39,29 @@ def test_a_far_stations_shadow_does_not_stop_a_hole_where_a_near_station_looked_
     (hole,) = find_holes(near, WallRays(tu, tv, su, sv, views=(view,)), FRAME, settings=OpeningSettings())
     assert abs(hole.u0 - HOLE[0]) <= 0.05 and abs(hole.u1 - HOLE[1]) <= 0.05
     assert abs(hole.v0 - HOLE[2]) <= 0.05 and abs(hole.v1 - HOLE[3]) <= 0.05
+
+
+def _doorway_beside_a_niche(rng, niche_depth):
+    """A doorway at 1.0-2.0 m with rays through it and, right beside it, a 1.2 m wide panel recessed
+    ``niche_depth`` behind the face from 0.6 m up, a sofa's shadow under it."""
+    u, v = np.meshgrid(np.arange(0.01, 5.0, 0.02), np.arange(0.01, 2.5, 0.02))
+    u, v = u.ravel(), v.ravel()
+    door, niche = _inside(u, v, (1.0, 2.0, -1.0, 2.1)), _inside(u, v, (2.0, 3.2, 0.6, 2.3))
+    under = _inside(u, v, (2.0, 3.2, -1.0, 0.6))
+    keep = ~door & ~under
+    n = np.where(niche, 0.1 - niche_depth, 0.1)[keep]
+    near = WallPoints(u[keep], n, v[keep], np.zeros(keep.sum(), int))
+    tu, tv = rng.uniform(1.02, 1.98, 200), rng.uniform(0.05, 2.05, 200)
+    return near, WallRays(tu, tv, u[under], v[under])
+
+
+def test_a_doorway_does_not_grow_into_a_recessed_panel_beside_it():
+    near, rays = _doorway_beside_a_niche(np.random.default_rng(4), 0.15)
+    (hole,) = find_holes(near, rays, FRAME, settings=OpeningSettings())
+    assert abs(hole.u0 - 1.0) <= 0.05 and hole.u1 <= 2.0 + OpeningSettings().seed_gap + 0.05
+
+
+def test_without_the_niche_rule_the_doorway_runs_on_into_the_recessed_panel():
+    near, rays = _doorway_beside_a_niche(np.random.default_rng(4), 0.15)
+    (hole,) = find_holes(near, rays, FRAME, settings=OpeningSettings(min_niche=0.0))
+    assert hole.u1 >= 3.0
