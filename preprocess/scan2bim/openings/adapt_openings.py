@@ -27,8 +27,14 @@ def adapt_opening_settings(settings, spacing):
     * depths grow with ``f``: a sparse face is noisier, so its points spread
       deeper in front of and behind it (``face_inside``, ``face_outside``),
       its fitted face moves further (``face_search``), and the margins that
-      tell a ray through the wall (``beyond_margin``) or a shadow
-      (``shadow_gap``) from the face's own noise grow too;
+      tell a ray through the wall (``beyond_margin``), a ray into its
+      thickness (``entry_depth``) or a shadow (``shadow_gap``) from the
+      face's own noise grow too; an opening's foot is known to a coarser cell,
+      so ``door_max_sill`` grows too (never to ``door_suspect_sill``);
+    * an empty cell of a sparse face may just be unscanned, so a hole runs on
+      beyond its opening into cells furniture or a grazing view left empty: the
+      edges are looked for around the cells rays passed through
+      (``edges_from`` "rays");
     * counts of points on an area fall with ``f²`` (``min_face_points``,
       ``min_reveal_points``, ``min_leaf_points``), counts along a line with
       ``f`` (``min_edge_points``, the rows of an edge). The rays that must pass
@@ -61,6 +67,8 @@ def adapt_opening_settings(settings, spacing):
         s, cell=s.cell * f, spacing_block=s.spacing_block * f, max_closing=s.max_closing * f,
         seed_gap=s.seed_gap * f, face_inside=s.face_inside * f, face_outside=s.face_outside * f,
         face_search=s.face_search * f, beyond_margin=s.beyond_margin * f, shadow_gap=s.shadow_gap * f,
+        entry_depth=s.entry_depth * f, door_max_sill=min(s.door_max_sill * f, s.door_suspect_sill),
+        edges_from="rays",
         min_face_points=area(s.min_face_points), min_reveal_points=area(s.min_reveal_points),
         min_leaf_points=area(s.min_leaf_points), min_edge_points=line(s.min_edge_points),
         min_through_rays=line(s.min_through_rays))

@@ -156,7 +156,7 @@ def _niche(near, frame, through, shape, settings):
     an opening beside it does not grow into it. Reveals, sills and a doorway's floor are narrower strips
     (or lie on the floor) and stay open.
     """
-    size = int(math.ceil(settings.min_niche / settings.cell / 2.0))
+    size = int(math.ceil((settings.min_niche / settings.cell - 1.0) / 2.0))      # 2 size + 1 cells: min_niche
     if size <= 0:
         return np.zeros(shape, dtype=bool)
     _, _, inner = face_masks(near, frame, settings=settings)

@@ -98,12 +98,16 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
     lintel's soffit: points on one plane inside the wall's thickness), which
     furniture in front of the wall rarely hides; failing that, where the faces'
     points stop (averaged over both faces where both were scanned); failing
-    that, it keeps the hole's coarse edge. ``rays`` (the wall's
+    that, it keeps the hole's coarse edge (with ``edges_from`` "rays", the edges are looked for, and
+    kept, around the cells rays passed through instead of the whole hole). ``rays`` (the wall's
     :class:`~.trace_rays.WallRays`) passed through the opening, so its edges are
     at least as far out as the rays that crossed it.
     """
     s, c = settings.edge_search, settings.cell
-    hu0, hu1, hv0, hv1 = hole.u0, hole.u1, hole.v0, hole.v1
+    # a sparse scan's empty cells may just be unscanned: its hole runs on beyond the opening, so the edges are
+    # looked for around the cells rays passed through
+    around = hole.search() if settings.edges_from == "rays" else (hole.u0, hole.u1, hole.v0, hole.v1)
+    hu0, hu1, hv0, hv1 = (float(x) for x in around)
     # every edge, reveal and jamb lies within edge_search of the hole along the wall: only those points count
     beside = np.flatnonzero((near.u >= hu0 - s) & (near.u <= hu1 + s))
     near = WallPoints(near.u[beside], near.n[beside], near.v[beside], near.rows[beside])
@@ -142,16 +146,17 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
     for key, values in edges.items():
         got[key] = reveal[key] if reveal[key] is not None else float(np.mean(values)) if values else coarse[key]
     if rays is not None and through:
-        got = _cover_rays(got, rays, hole, settings)
+        got = _cover_rays(got, rays, around, settings)
     thickness, centre = _reveal_thickness(near, got, settings) if faces else (float("nan"), float("nan"))
     return Measured(got["u0"], got["u1"], max(0.0, got["v0"]), min(frame.height, got["v1"]), faces,
                     thickness, centre)
 
 
-def _cover_rays(edges, rays, hole, settings):
-    """The edges moved out, where needed, to cover the rays that crossed the hole (they passed through it)."""
+def _cover_rays(edges, rays, box, settings):
+    """The edges moved out, where needed, to cover the rays that crossed the hole (they passed through it)
+    inside ``box`` (u0, u1, v0, v1)."""
     u, v = np.concatenate([rays.u, rays.entry_u]), np.concatenate([rays.v, rays.entry_v])
-    inside = (u >= hole.u0) & (u <= hole.u1) & (v >= hole.v0) & (v <= hole.v1)
+    inside = (u >= box[0]) & (u <= box[1]) & (v >= box[2]) & (v <= box[3])
     if inside.sum() < settings.min_through_rays:
         return edges
     q = settings.ray_quantile

@@ -168,3 +168,8 @@ class OpeningSettings:
                                "rays through it, at least this wide and high (m) is a niche or a recessed "
                                "panel: wall, not a hole an opening may grow into. 0 turns this off.",
                                low=0.0, high=5.0)
+    edges_from: str = setting("hole", "Where an opening's edges are looked for (within edge_search) and kept "
+                              "when no face measures them: around its \"hole\" (dense scans: an empty cell is "
+                              "open) or around the cells \"rays\" passed through (sparse scans, where an empty "
+                              "cell may just be unscanned and a hole runs on beyond its opening).",
+                              choices=("hole", "rays"))
