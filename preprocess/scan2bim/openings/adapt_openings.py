@@ -21,9 +21,10 @@ def adapt_opening_settings(settings, spacing):
     With ``f = spacing / reference_spacing`` (at most ``max_adapt_scale``):
 
     * lengths that must hold a few points grow with ``f``: the face cells
-      (``cell``), the blocks that measure a face's spacing, the largest gap
-      closed in a face (``max_closing``) and the gap between rays of one
-      opening (``seed_gap``);
+      (``cell``; but the narrowest opening still spans ``min_width_cells`` of
+      them, as gaps of two cells are closed), the blocks that measure a
+      face's spacing, the largest gap closed in a face (``max_closing``) and
+      the gap between rays of one opening (``seed_gap``);
     * depths grow with ``f``: a sparse face is noisier, so its points spread
       deeper in front of and behind it (``face_inside``, ``face_outside``),
       its fitted face moves further (``face_search``), and the margins that
@@ -44,9 +45,11 @@ def adapt_opening_settings(settings, spacing):
 
     Examples
     --------
-    >>> s = adapt_opening_settings(OpeningSettings(), 0.045)
-    >>> round(s.cell, 3), round(s.face_inside, 3), s.min_through_rays, s.min_face_points
-    (0.12, 0.045, 4, 22)
+    >>> s = adapt_opening_settings(OpeningSettings(), 0.03)
+    >>> round(s.cell, 3), round(s.face_inside, 3), s.min_through_rays, s.min_face_points, s.edges_from
+    (0.08, 0.03, 6, 50, 'rays')
+    >>> round(adapt_opening_settings(OpeningSettings(), 0.045).cell, 3)     # min_width / min_width_cells
+    0.1
     >>> adapt_opening_settings(OpeningSettings(), 0.01) == OpeningSettings()
     True
     >>> off = OpeningSettings(adapt_to_spacing=False)
@@ -57,14 +60,16 @@ def adapt_opening_settings(settings, spacing):
     if not s.adapt_to_spacing or not np.isfinite(spacing) or spacing <= s.reference_spacing:
         return s
     f = min(spacing / s.reference_spacing, s.max_adapt_scale)
+
     def area(count):
         return max(s.min_adapt_count, int(round(count / (f * f))))
 
     def line(count):
         return max(s.min_adapt_count, int(round(count / f)))
 
+    cell = min(s.cell * f, s.min_width / s.min_width_cells)
     return replace(
-        s, cell=s.cell * f, spacing_block=s.spacing_block * f, max_closing=s.max_closing * f,
+        s, cell=cell, spacing_block=s.spacing_block * f, max_closing=s.max_closing * f,
         seed_gap=s.seed_gap * f, face_inside=s.face_inside * f, face_outside=s.face_outside * f,
         face_search=s.face_search * f, beyond_margin=s.beyond_margin * f, shadow_gap=s.shadow_gap * f,
         entry_depth=s.entry_depth * f, door_max_sill=min(s.door_max_sill * f, s.door_suspect_sill),

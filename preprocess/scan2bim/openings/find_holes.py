@@ -152,17 +152,27 @@ def _niche(near, frame, through, shape, settings):
     """Cells of a niche: a patch of points inside the wall's thickness, above the floor, that no ray passed.
 
     A recessed panel or a niche (a plane some centimetres behind the face) hides the face as an opening
-    does, but it is wall: its cells, in patches at least ``min_niche`` wide and high, are not holes, and
-    an opening beside it does not grow into it. Reveals, sills and a doorway's floor are narrower strips
-    (or lie on the floor) and stay open.
+    does, but it is wall: its cells (whose points lie within a face's band in depth: a plane parallel to
+    the wall), in patches at least ``min_niche`` wide and high, are not holes, and an opening beside it
+    does not grow into it. Reveals (spread across the thickness), sills and a doorway's floor are narrower
+    strips (or lie on the floor) and stay open.
     """
     size = int(math.ceil((settings.min_niche / settings.cell - 1.0) / 2.0))      # 2 size + 1 cells: min_niche
     if size <= 0:
         return np.zeros(shape, dtype=bool)
     _, _, inner = face_masks(near, frame, settings=settings)
     inner &= near.v > settings.door_max_sill
-    counts = _raster(near.u[inner], near.v[inner], shape, settings.cell)
-    return _open(_close_sparse(counts > 0, counts, settings) & (through == 0), size)
+    u, n, v = near.u[inner], near.n[inner], near.v[inner]
+    i = np.clip((u / settings.cell).astype(np.int64), 0, shape[0] - 1)
+    j = np.clip((v / settings.cell).astype(np.int64), 0, shape[1] - 1)
+    k = i * shape[1] + j
+    low, high = np.full(shape[0] * shape[1], np.inf), np.full(shape[0] * shape[1], -np.inf)
+    np.minimum.at(low, k, n)
+    np.maximum.at(high, k, n)
+    # a plane parallel to the wall: each cell's points within a face's band in depth (a reveal seen at a slant
+    # spreads across the thickness)
+    plane = ((high >= low) & (high - low <= settings.face_inside + settings.face_outside)).reshape(shape)
+    return _open(_close(plane, settings.closing_cells) & (through == 0), size)
 
 
 def _seen_through(views, shape, settings):

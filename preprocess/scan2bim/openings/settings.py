@@ -162,6 +162,9 @@ class OpeningSettings:
                                        low=0.001, high=1.0)
     max_adapt_scale: float = setting(4.0, "Largest factor by which the settings are scaled for a sparse scan.",
                                      low=1.0, high=20.0)
+    min_width_cells: int = setting(4, "A sparse scan's face cells grow with its spacing, but the narrowest "
+                                   "opening (min_width) still spans at least this many (gaps of two cells are "
+                                   "closed as sparse scanning).", low=3, high=100)
     min_adapt_count: int = setting(3, "Point and ray counts scaled down for a sparse scan keep at least this "
                                    "many (fewer measure nothing).", low=1, high=100)
     min_niche: float = setting(0.4, "A patch of points inside a wall's thickness, above the floor and without "

@@ -19,10 +19,10 @@ def test_switching_the_adaptation_off_keeps_the_settings_of_a_sparse_scan():
     assert adapt_opening_settings(off, 0.05) == off
 
 
-def test_points_three_times_farther_apart_get_cells_and_bands_three_times_larger():
-    s = adapt_opening_settings(BASE, 3 * BASE.reference_spacing)
+def test_points_twice_as_far_apart_get_cells_and_bands_twice_as_large():
+    s = adapt_opening_settings(BASE, 2 * BASE.reference_spacing)
     for name in ("cell", "max_closing", "face_inside", "face_outside", "face_search", "beyond_margin"):
-        assert math.isclose(getattr(s, name), 3 * getattr(BASE, name)), name
+        assert math.isclose(getattr(s, name), 2 * getattr(BASE, name)), name
 
 
 def test_counts_on_an_area_fall_with_the_square_and_rays_with_the_factor():
@@ -34,6 +34,16 @@ def test_counts_on_an_area_fall_with_the_square_and_rays_with_the_factor():
 
 def test_a_very_sparse_scan_is_scaled_at_most_max_adapt_scale_and_keeps_a_few_points_per_count():
     s = adapt_opening_settings(BASE, 100 * BASE.reference_spacing)
-    assert math.isclose(s.cell, BASE.cell * BASE.max_adapt_scale)
+    assert math.isclose(s.face_inside, BASE.face_inside * BASE.max_adapt_scale)
     assert min(s.min_face_points, s.min_reveal_points, s.min_leaf_points, s.min_edge_points,
                s.min_through_rays) >= BASE.min_adapt_count
+
+
+def test_the_cells_of_a_sparse_scan_stay_small_enough_for_the_narrowest_opening():
+    s = adapt_opening_settings(BASE, 0.05)
+    assert s.cell < BASE.cell * 0.05 / BASE.reference_spacing
+    assert s.min_width / s.cell >= BASE.min_width_cells
+
+
+def test_a_sparse_scans_openings_are_measured_around_their_rays():
+    assert BASE.edges_from == "hole" and adapt_opening_settings(BASE, 0.05).edges_from == "rays"
