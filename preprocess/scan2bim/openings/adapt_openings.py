@@ -37,8 +37,9 @@ def adapt_opening_settings(settings, spacing):
       edges are looked for around the cells rays passed through
       (``edges_from`` "rays");
     * counts of points on an area fall with ``f²`` (``min_face_points``,
-      ``min_reveal_points``, ``min_leaf_points``), counts along a line with
-      ``f`` (``min_edge_points``, the rows of an edge). The rays that must pass
+      ``min_leaf_points``), counts along a line with ``f`` (``min_edge_points``,
+      the rows of an edge). A reveal's count falls with ``f`` only: a handful
+      of points lies on "one plane" by chance (``min_reveal_points``). The rays that must pass
       through a hole fall with ``f`` only, not ``f²``: a sparse scan's few stray
       rays through gaps between its face points must not make an opening
       (every count keeps at least ``min_adapt_count``).
@@ -74,6 +75,6 @@ def adapt_opening_settings(settings, spacing):
         face_search=s.face_search * f, beyond_margin=s.beyond_margin * f, shadow_gap=s.shadow_gap * f,
         entry_depth=s.entry_depth * f, door_max_sill=min(s.door_max_sill * f, s.door_suspect_sill),
         edges_from="rays",
-        min_face_points=area(s.min_face_points), min_reveal_points=area(s.min_reveal_points),
+        min_face_points=area(s.min_face_points), min_reveal_points=line(s.min_reveal_points),
         min_leaf_points=area(s.min_leaf_points), min_edge_points=line(s.min_edge_points),
         min_through_rays=line(s.min_through_rays))

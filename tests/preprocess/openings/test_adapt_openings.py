@@ -25,10 +25,10 @@ def test_points_twice_as_far_apart_get_cells_and_bands_twice_as_large():
         assert math.isclose(getattr(s, name), 2 * getattr(BASE, name)), name
 
 
-def test_counts_on_an_area_fall_with_the_square_and_rays_with_the_factor():
+def test_counts_on_an_area_fall_with_the_square_and_rays_and_reveals_with_the_factor():
     s = adapt_opening_settings(BASE, 2 * BASE.reference_spacing)
     assert s.min_face_points == round(BASE.min_face_points / 4)
-    assert s.min_reveal_points == round(BASE.min_reveal_points / 4)
+    assert s.min_reveal_points == round(BASE.min_reveal_points / 2)
     assert s.min_through_rays == round(BASE.min_through_rays / 2)
 
 
