@@ -35,7 +35,8 @@ def adapt_opening_settings(settings, spacing):
     * an empty cell of a sparse face may just be unscanned, so a hole runs on
       beyond its opening into cells furniture or a grazing view left empty: the
       edges are looked for around the cells rays passed through
-      (``edges_from`` "rays");
+      (``edges_from`` "rays"); they are known to a cell each, so an opening
+      ``max_width`` wide may measure up to two cells wider;
     * counts of points on an area fall with ``f²`` (``min_face_points``,
       ``min_leaf_points``), counts along a line with ``f`` (``min_edge_points``,
       the rows of an edge). A reveal's count falls with ``f`` only: a handful
@@ -70,7 +71,7 @@ def adapt_opening_settings(settings, spacing):
 
     cell = min(s.cell * f, s.min_width / s.min_width_cells)
     return replace(
-        s, cell=cell, spacing_block=s.spacing_block * f, max_closing=s.max_closing * f,
+        s, cell=cell, max_width=s.max_width + 2.0 * cell, spacing_block=s.spacing_block * f, max_closing=s.max_closing * f,
         seed_gap=s.seed_gap * f, face_inside=s.face_inside * f, face_outside=s.face_outside * f,
         face_search=s.face_search * f, beyond_margin=s.beyond_margin * f, shadow_gap=s.shadow_gap * f,
         entry_depth=s.entry_depth * f, door_max_sill=min(s.door_max_sill * f, s.door_suspect_sill),

@@ -47,3 +47,8 @@ def test_the_cells_of_a_sparse_scan_stay_small_enough_for_the_narrowest_opening(
 
 def test_a_sparse_scans_openings_are_measured_around_their_rays():
     assert BASE.edges_from == "hole" and adapt_opening_settings(BASE, 0.05).edges_from == "rays"
+
+
+def test_a_sparse_scans_widest_opening_allows_for_its_coarser_cells_at_both_edges():
+    s = adapt_opening_settings(BASE, 0.03)
+    assert math.isclose(s.max_width, BASE.max_width + 2 * s.cell)
