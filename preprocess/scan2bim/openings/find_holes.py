@@ -57,6 +57,9 @@ class Hole:
     share: float
     seed: tuple = None      #: (u0, u1, v0, v1) of the cells rays passed through; the whole hole for recesses
     entries: int = 0        #: rays that entered it through the near face and ended inside the wall's thickness
+    #: (u0, u1, v0, v1) of its cells rays passed through or nothing hid (not those it took in from a shadow to
+    #: join rays nearby): how far it is known to reach where no face shows its edge
+    visible: tuple = None
 
     def search(self):
         """The rectangle inside which the opening's edges are looked for: the seed, or the hole."""
@@ -287,5 +290,8 @@ def find_holes(near, rays, frame, *, settings, faces=None):
                     (sl[1].start + j.min()) * cell, (sl[1].start + j.max() + 1) * cell)
             u0, u1, v0, v1 = _rect(sl, cell)
             v1 = max(v1, _free_above(open_cells, sl) * cell)
-            holes.append(Hole(THROUGH, u0, u1, v0, v1, n_rays, share, seed, n_entries))
+            i, j = np.nonzero(here & (hit | ~hidden[sl]))
+            visible = ((sl[0].start + i.min()) * cell, (sl[0].start + i.max() + 1) * cell,
+                       (sl[1].start + j.min()) * cell, max(v1, (sl[1].start + j.max() + 1) * cell))
+            holes.append(Hole(THROUGH, u0, u1, v0, v1, n_rays, share, seed, n_entries, visible))
     return tuple(sorted(holes, key=lambda h: h.u0))

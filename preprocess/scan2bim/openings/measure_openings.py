@@ -37,7 +37,10 @@ class Measured:
     """A measured opening in wall coordinates: edges (m), faces it was measured on, reveal thickness.
 
     ``thickness`` and ``centre`` (the reveals' mid-depth, as an offset ``n`` from
-    the centre-line) are NaN where too few reveal points were seen.
+    the centre-line) are NaN where too few reveal points were seen. ``unseen``
+    names the edges (``"u0"``, ``"u1"``, ``"v0"``, ``"v1"``) that neither a
+    reveal nor a face showed: there the hole's own extent stands in, where the
+    rays through it stopped, so the opening may be larger on that side.
     """
 
     u0: float
@@ -47,6 +50,7 @@ class Measured:
     faces: int
     thickness: float
     centre: float
+    unseen: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -113,43 +117,59 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
     near = WallPoints(near.u[beside], near.n[beside], near.v[beside], near.rows[beside])
     left, right, inner = face_masks(near, frame, settings=settings)
     uc, vc = (hu0 + hu1) / 2.0, (hv0 + hv1) / 2.0
-
-    def band(u, v):
-        rows = (v >= hv0 + c) & (v <= hv1 - c)
-        cols = (u >= hu0 + c) & (u <= hu1 - c)
-        return rows, cols
-
-    edges = {"u0": [], "u1": [], "v0": [], "v1": []}
-    faces = 0
-    for mask in (left, right):
-        u, v = near.u[mask], near.v[mask]
-        rows, cols = band(u, v)
-        found = {"u0": _edge(u[rows], v[rows], hu0 - s, uc, True, settings),
-                 "u1": _edge(u[rows], v[rows], uc, hu1 + s, False, settings),
-                 "v0": _edge(v[cols], u[cols], hv0 - s, vc, True, settings),
-                 "v1": _edge(v[cols], u[cols], vc, hv1 + s, False, settings)}
-        if found["u0"] is not None and found["u1"] is not None:
-            faces += 1
-        for key, value in found.items():
-            if value is not None:
-                edges[key].append(value)
     # a recessed hole's inner points are its door leaf, not reveals
     through = hole.kind == THROUGH
-    u, v = near.u[inner & through], near.v[inner & through]
-    rows, cols = band(u, v)
-    reveal = {"u0": _reveal(u[rows & (u >= hu0 - s) & (u <= uc)], settings),
-              "u1": _reveal(u[rows & (u >= uc) & (u <= hu1 + s)], settings),
-              "v0": _reveal(v[cols & (v >= hv0 - s) & (v <= vc)], settings),
-              "v1": _reveal(v[cols & (v >= vc) & (v <= hv1 + s)], settings)}
-    coarse = {"u0": hu0, "u1": hu1, "v0": 0.0 if hv0 <= settings.door_max_sill else hv0, "v1": hv1}
-    got = {}
-    for key, values in edges.items():
-        got[key] = reveal[key] if reveal[key] is not None else float(np.mean(values)) if values else coarse[key]
+
+    def measure(u0, u1, v0, v1):
+        """Each edge's reveal and face measures (searched around the hole), in the rows and columns of the
+        rectangle u0-u1 x v0-v1: the jambs beside it, the sill below and the lintel above it."""
+        def band(u, v):
+            return (v >= v0 + c) & (v <= v1 - c), (u >= u0 + c) & (u <= u1 - c)
+
+        edges = {"u0": [], "u1": [], "v0": [], "v1": []}
+        faces = 0
+        for mask in (left, right):
+            u, v = near.u[mask], near.v[mask]
+            rows, cols = band(u, v)
+            found = {"u0": _edge(u[rows], v[rows], hu0 - s, uc, True, settings),
+                     "u1": _edge(u[rows], v[rows], uc, hu1 + s, False, settings),
+                     "v0": _edge(v[cols], u[cols], hv0 - s, vc, True, settings),
+                     "v1": _edge(v[cols], u[cols], vc, hv1 + s, False, settings)}
+            if found["u0"] is not None and found["u1"] is not None:
+                faces += 1
+            for key, value in found.items():
+                if value is not None:
+                    edges[key].append(value)
+        u, v = near.u[inner & through], near.v[inner & through]
+        rows, cols = band(u, v)
+        reveal = {"u0": _reveal(u[rows & (u >= hu0 - s) & (u <= uc)], settings),
+                  "u1": _reveal(u[rows & (u >= uc) & (u <= hu1 + s)], settings),
+                  "v0": _reveal(v[cols & (v >= hv0 - s) & (v <= vc)], settings),
+                  "v1": _reveal(v[cols & (v >= vc) & (v <= hv1 + s)], settings)}
+        got, unseen = {}, []
+        for key, values in edges.items():
+            got[key] = reveal[key] if reveal[key] is not None else float(np.mean(values)) if values else coarse[key]
+            if reveal[key] is None and not values:
+                unseen.append(key)
+        return got, unseen, faces
+
+    # an edge no reveal or face shows is where the hole's cells rays passed through or nothing hid end (the
+    # opening reaches at least that far; a shadow may hide more of it); a hole reaching the floor stands on it
+    known = hole.visible if hole.visible is not None and settings.edges_from != "rays" else around
+    coarse = dict(zip(("u0", "u1", "v0", "v1"), (float(x) for x in known)))
+    if hv0 <= settings.door_max_sill:
+        coarse["v0"] = 0.0
+    got, unseen, faces = measure(hu0, hu1, hv0, hv1)
+    # the hole's coarse rows may reach below the sill or above the head (and its columns beyond the jambs):
+    # a face there is the wall under the window, not beside it, so the edges are measured again in the rows
+    # and columns of the opening just measured
+    if got["u1"] - got["u0"] > 2 * c and got["v1"] - got["v0"] > 2 * c:
+        got, unseen, faces = measure(got["u0"], got["u1"], got["v0"], got["v1"])
     if rays is not None and through:
         got = _cover_rays(got, rays, around, settings)
     thickness, centre = _reveal_thickness(near, got, settings) if faces else (float("nan"), float("nan"))
     return Measured(got["u0"], got["u1"], max(0.0, got["v0"]), min(frame.height, got["v1"]), faces,
-                    thickness, centre)
+                    thickness, centre, tuple(unseen))
 
 
 def _cover_rays(edges, rays, box, settings):
