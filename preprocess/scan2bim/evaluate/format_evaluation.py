@@ -62,6 +62,11 @@ def format_evaluation(evaluation):
             _n(o.f1), _n(o.width_mae, unit=" m"), _n(o.height_mae, unit=" m"), _n(o.sill_mae, unit=" m"),
             _n(o.host_accuracy)))
     lines.append("  (width, height and sill are MAE; host is the host accuracy)")
+    for o in (e.doors, e.windows):
+        if o.unseen:
+            lines.append("  %s: %d matched with an edge no station saw; MAE over the edges seen: width %s, "
+                         "height %s, sill %s" % (o.kind + "s", o.unseen, _n(o.width_mae_seen, unit=" m"),
+                                                 _n(o.height_mae_seen, unit=" m"), _n(o.sill_mae_seen, unit=" m")))
     lv = e.levels
     lines += ["", "Levels: %d true, %d predicted, %d matched within %g m" % (
         lv.truth_levels, lv.result_levels, lv.matched_levels, e.settings.level_tolerance),

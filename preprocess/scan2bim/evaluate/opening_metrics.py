@@ -4,7 +4,9 @@ Within each pair of matched levels, predicted openings of one kind are paired
 one-to-one with the true ones whose centres lie within ``distance`` in plan
 (:func:`~scan2bim.evaluate.assign_pairs.assign_pairs`, least total distance).
 Precision = pairs / predicted, recall = pairs / true, F1 their harmonic mean;
-width, height and sill MAE are over the pairs. Host accuracy is the share of
+width, height and sill MAE are over the pairs, and again over the pairs whose
+predicted size was measured on both of its edges (no ``unseen_edges`` there:
+no station saw an edge the others are bounds). Host accuracy is the share of
 pairs whose predicted host is the best predicted wall of the true host (the
 predicted wall whose buffer holds the longest part of the true host's
 centre-line, see :mod:`.match_walls`).
@@ -33,6 +35,10 @@ class OpeningScores:
     height_mae: float
     sill_mae: float
     host_accuracy: float
+    unseen: int = 0                    #: matched openings with an edge no station saw
+    width_mae_seen: float = float("nan")     #: over the pairs with both jambs seen
+    height_mae_seen: float = float("nan")    #: ... with the head (and a window's sill) seen
+    sill_mae_seen: float = float("nan")      #: ... with the sill seen
 
 
 def _positions(openings):
@@ -67,6 +73,10 @@ def score_openings(kind, truth_openings, result_openings, level_pairs, wall_matc
     (1.0, 0.2, 1.0)
     >>> score_openings("window", true, [], [("L0", "L0")], walls).precision
     0.0
+    >>> hidden = [Opening("X", "window", "A", "L0", (1.1, 0.0), 1.0, 1.4, 0.9, unseen_edges=("end",))]
+    >>> s = score_openings("window", true, hidden, [("L0", "L0")], walls)
+    >>> s.unseen, round(s.width_mae, 6), s.width_mae_seen, s.height_mae_seen
+    (1, 0.2, nan, 0.0)
     """
     pairs = []
     for truth_level, result_level in level_pairs:
@@ -91,4 +101,10 @@ def score_openings(kind, truth_openings, result_openings, level_pairs, wall_matc
         height_mae=mean_or_nan([abs(t.height - r.height) for t, r in pairs]),
         sill_mae=mean_or_nan([abs(t.sill - r.sill) for t, r in pairs]),
         host_accuracy=ratio(sum(hosts), len(pairs)),
+        unseen=sum(bool(r.unseen_edges) for _, r in pairs),
+        width_mae_seen=mean_or_nan([abs(t.width - r.width) for t, r in pairs
+                                    if not {"start", "end"} & set(r.unseen_edges)]),
+        height_mae_seen=mean_or_nan([abs(t.height - r.height) for t, r in pairs
+                                     if not {"head", "sill"} & set(r.unseen_edges)]),
+        sill_mae_seen=mean_or_nan([abs(t.sill - r.sill) for t, r in pairs if "sill" not in r.unseen_edges]),
     )

@@ -62,6 +62,8 @@ def _opening_feature(opening):
         props["state"] = opening.state
     if opening.swing is not None:
         props["swing"] = {"hinge": opening.swing.hinge, "side": opening.swing.side}
+    if opening.unseen_edges:
+        props["unseen_edges"] = list(opening.unseen_edges)
     return {
         "type": "Feature",
         "id": opening.id,
@@ -165,7 +167,8 @@ def _opening(feature, kind):
         id=p["id"], kind=kind, host_wall_id=p["host_wall_id"], level=p["level"],
         position=_pt(feature["geometry"]["coordinates"]), width=p["width"], height=p["height"],
         sill=p["sill"], confidence=p["confidence"], state=p.get("state"),
-        swing=Swing(swing["hinge"], swing["side"]) if swing else None)
+        swing=Swing(swing["hinge"], swing["side"]) if swing else None,
+        unseen_edges=tuple(p.get("unseen_edges", ())))
 
 
 def _room(feature):

@@ -66,6 +66,9 @@ class Opening:
     confidence: float = 1.0
     state: Optional[str] = None
     swing: Optional[Swing] = None
+    #: edges no station saw ("start", "end" along the host's direction, "head", "sill"): the size is a lower
+    #: bound there
+    unseen_edges: Tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)

@@ -64,6 +64,8 @@ def _add_opening(model, opening, wall, host, storey, body, settings):
     if opening.swing is not None:
         own["SwingHinge"] = opening.swing.hinge
         own["SwingSide"] = opening.swing.side
+    if opening.unseen_edges:
+        own["UnseenEdges"] = ",".join(opening.unseen_edges)    # a modeller reads it in the property panel
     ifcopenshell.api.pset.edit_pset(
         model, pset=ifcopenshell.api.pset.add_pset(model, product=filling, name=HANDOFF_PSET), properties=own)
     return filling

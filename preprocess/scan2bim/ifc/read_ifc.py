@@ -109,7 +109,8 @@ def _read_opening(element, path):
                    level=storey.Name if storey else "", position=(float(centre[0]), float(centre[1])),
                    width=width, height=float(element.OverallHeight),
                    sill=float(matrix[2, 3] - ((storey.Elevation or 0.0) if storey else 0.0)),
-                   confidence=float(own.get("Confidence", 1.0)), state=own.get("State"), swing=swing)
+                   confidence=float(own.get("Confidence", 1.0)), state=own.get("State"), swing=swing,
+                   unseen_edges=tuple(e for e in own.get("UnseenEdges", "").split(",") if e))
 
 
 def _read_room(space):

@@ -76,6 +76,19 @@ class _Found:
     swing: object
     thickness: float
     centre: float
+    unseen: tuple = ()
+
+
+#: the names the hand-off gives the edges of an opening in its host's frame (u along the wall, v up)
+EDGE_NAMES = {"u0": "start", "u1": "end", "v1": "head", "v0": "sill"}
+
+
+def _unseen_edges(found):
+    """The hand-off's ``unseen_edges`` of ``found`` and its confidence: the share of its edges seen (a door's
+    foot is the floor, not an edge)."""
+    edges = ("u0", "u1", "v1") if found.kind == DOOR else ("u0", "u1", "v1", "v0")
+    names = tuple(EDGE_NAMES[e] for e in edges if e in found.unseen)
+    return names, round(1.0 - len(names) / len(edges), 3)
 
 
 def _blocked(frame, walls, others, settings):
@@ -188,7 +201,8 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
             continue
         kind, state = what
         swing = door_swing(near, frame, m.u0, m.u1, settings=settings) if state == "open" else None
-        found.append(_Found(frame, kind, state, m.u0, m.u1, m.v0, m.v1, hole.rays, swing, m.thickness, m.centre))
+        found.append(_Found(frame, kind, state, m.u0, m.u1, m.v0, m.v1, hole.rays, swing, m.thickness, m.centre,
+                            m.unseen))
     sensor_u = _sensor_u(near, frame, seen_by, sensors)
     for hidden in find_hidden_doors(near, frame, sensor_u=sensor_u, settings=settings, faces=faces):
         over = [f for f in found if f.u0 < hidden.u1 and f.u1 > hidden.u0]
@@ -200,7 +214,7 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
                  frame.wall_id, hidden.u0, hidden.u1, len(over))
         found = [f for f in found if all(f is not o for o in over)]
         found.append(_Found(frame, DOOR, "open", hidden.u0, hidden.u1, 0.0, hidden.v1, 0, hidden.swing,
-                            float("nan"), float("nan")))
+                            float("nan"), float("nan"), hidden.unseen))
     kept = []
     for f in sorted(found, key=lambda f: -(f.u1 - f.u0) * (f.v1 - f.v0)):
         if all(f.u1 <= k.u0 or f.u0 >= k.u1 for k in kept):
@@ -308,13 +322,20 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
     for frame, fit, openings in zip(frames, fitted, found):
         for f in openings:
             position = frame.plan_point((f.u0 + f.u1) / 2.0)
+            unseen, confidence = _unseen_edges(f)
+            if unseen:
+                log.warning("wall %s: no station saw the %s edge of the %s at %.2f-%.2f m along it; its size "
+                            "is where the rays through it stopped (it may be larger there): check it on site",
+                            frame.wall_id, " and ".join(unseen), f.kind, f.u0, f.u1)
             if f.kind == DOOR:
                 doors.append(Opening("D%d" % door_no, DOOR, frame.wall_id, storey.name, position, f.u1 - f.u0,
-                                     f.v1, 0.0, state=f.state, swing=f.swing))
+                                     f.v1, 0.0, confidence=confidence, state=f.state, swing=f.swing,
+                                     unseen_edges=unseen))
                 door_no += 1
             else:
                 windows.append(Opening("N%d" % window_no, f.kind, frame.wall_id, storey.name, position,
-                                       f.u1 - f.u0, f.v1 - f.v0, f.v0))
+                                       f.u1 - f.u0, f.v1 - f.v0, f.v0, confidence=confidence,
+                                       unseen_edges=unseen))
                 window_no += 1
                 if frame.exterior and np.isfinite(f.thickness):
                     reveals.append(Reveal(frame.wall_id, f.thickness,

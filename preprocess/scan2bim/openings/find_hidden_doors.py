@@ -48,6 +48,7 @@ class HiddenDoor:
     u1: float
     v1: float
     swing: Swing
+    unseen: tuple = ()      #: edges no face showed ("u0", "u1", "v1"): the far jamb or the head taken from the leaf
 
 
 def _missing(face_u, face_v, u0, u1, top, settings):
@@ -170,11 +171,13 @@ def find_hidden_doors(near, frame, *, sensor_u=None, settings, faces=None):
             else:
                 beyond = fu[body & (fu >= a - reach) & (fu <= a + reach) & (fu < b - settings.door_min_width)]
                 far = float(np.quantile(beyond, 1.0 - settings.edge_quantile)) if len(beyond) else a
+            unseen = () if len(beyond) else (("u1",) if k == 0 else ("u0",))
             u0, u1 = (hinge, far) if k == 0 else (far, hinge)
             if not settings.door_min_width <= u1 - u0 <= settings.door_max_width:
                 continue
             above = fv[(fu >= u0 + settings.cell) & (fu <= u1 - settings.cell) & (fv >= top)
                        & (fv <= top + settings.recess_bound)]
             head = float(np.quantile(above, settings.edge_quantile)) if len(above) else top
-            doors.append(HiddenDoor(u0, u1, head, Swing("start" if k == 0 else "end", side)))
+            unseen += () if len(above) else ("v1",)
+            doors.append(HiddenDoor(u0, u1, head, Swing("start" if k == 0 else "end", side), unseen))
     return tuple(sorted(doors, key=lambda d: d.u0))

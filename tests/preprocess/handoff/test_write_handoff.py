@@ -10,17 +10,19 @@ from tests.conftest import EXTENSION, SAMPLE_HANDOFF
 
 
 def two_storey_handoff():
-    """A hand-off using every optional field: two levels, rooms, swing, assumed widths."""
+    """A hand-off using every optional field: two levels, rooms, swing, assumed widths, unseen edges."""
     levels = (Level("Level 0", 0.0, 2.7), Level("Level 1", 3.0, 2.5))
     walls = (
         Wall("W1", "Level 0", (0.0, 0.0), (6.0, 0.0), 0.3, 2.7, exterior=True, confidence=0.91),
         Wall("W2", "Level 0", (6.0, 0.0), (6.0, 4.0), 0.3, 2.7, exterior=True, width_assumed=True),
         Wall("W3", "Level 1", (0.0, 0.0), (6.0, 0.0), 0.25, 2.5, base_offset=0.1, exterior=True),
     )
-    windows = (Opening("N1", WINDOW, "W3", "Level 1", (3.0, 0.0), 1.2, 1.3, 0.9, confidence=0.75),)
+    windows = (Opening("N1", WINDOW, "W3", "Level 1", (3.0, 0.0), 1.2, 1.3, 0.9, confidence=0.5,
+                       unseen_edges=("end", "sill")),)
     doors = (Opening("D1", DOOR, "W1", "Level 0", (1.0, 0.0), 0.9, 2.1, 0.0, state="open",
                      swing=Swing("end", "right")),
-             Opening("D2", DOOR, "W2", "Level 0", (6.0, 2.0), 1.0, 2.0, 0.0, state="unknown"))
+             Opening("D2", DOOR, "W2", "Level 0", (6.0, 2.0), 1.0, 2.0, 0.0, state="unknown", confidence=0.667,
+                     unseen_edges=("head",)))
     rooms = (Room("R1", "Level 0", "Hall", ((0.15, 0.15), (5.85, 0.15), (5.85, 3.85), (0.15, 3.85)),
                   2.7, 21.09, 56.943, confidence=0.8),)
     manifest = Manifest(levels=levels, origin=(512340.0, 5403120.0, 245.0),

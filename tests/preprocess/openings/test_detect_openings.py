@@ -22,12 +22,17 @@ def _scan(parts):
     return points, np.zeros(len(points), dtype=np.int32), SENSOR[None, :]
 
 
-def test_a_hole_with_rays_through_it_is_a_window_measured_within_3_cm():
-    rng = np.random.default_rng(1)
+def _open_window(seed):
+    """``detect_openings``' subject and storey for a window with rays through it, its wall seen all round."""
+    rng = np.random.default_rng(seed)
     hole = (1.2, 2.4, 0.9, 2.1)
     points, station, sensors = _scan([face_grid(1, [hole], rng=rng), rays_through(hole, SENSOR, rng=rng)])
-    windows, doors = detect_openings(points, [host_wall(exterior=True)], STOREY, station=station,
-                                     sensors=sensors, settings=SETTINGS)
+    return points, [host_wall(exterior=True)], STOREY, station, sensors
+
+
+def test_a_hole_with_rays_through_it_is_a_window_measured_within_3_cm():
+    points, walls, storey, station, sensors = _open_window(1)
+    windows, doors = detect_openings(points, walls, storey, station=station, sensors=sensors, settings=SETTINGS)
     assert doors == ()
     (w,) = windows
     assert w.host_wall_id == "W1"
@@ -114,19 +119,36 @@ def test_without_sensor_positions_they_are_estimated_and_the_window_is_still_fou
     assert len(windows) == 1 and abs(windows[0].width - 1.2) <= 0.03
 
 
-def test_a_shadow_beside_a_window_does_not_widen_it():
-    rng = np.random.default_rng(9)
+def _window_beside_a_wardrobe(seed):
+    rng = np.random.default_rng(seed)
     hole = (1.2, 2.4, 0.9, 2.1)
-    # a wardrobe in front of the wall right of the window hides the face there (its shadow touches the window)
-    wardrobe = box_points(2.42, 3.4, 0.4, 0.5, 0.0, 2.0)
-    shadow = (2.4, 3.64, 0.0, 2.2)
+    # a wardrobe in front of the wall right of the window hides the face behind it: its shadow, cast from the
+    # sensor onto the face, touches the window
+    x0, x1, front, top = 2.42, 3.4, 0.5, 2.0
+    wardrobe = box_points(x0, x1, 0.4, front, 0.0, top)
+    scale = (SENSOR[1] - HALF) / (SENSOR[1] - front)      # the wardrobe's front seen from the sensor, on the face
+    shadow = (SENSOR[0] + (x0 - SENSOR[0]) * scale, SENSOR[0] + (x1 - SENSOR[0]) * scale, 0.0,
+              SENSOR[2] + (top - SENSOR[2]) * scale)
     points, station, sensors = _scan([face_grid(1, [hole], rng=rng, hidden=[shadow]), wardrobe,
                                       rays_through(hole, SENSOR, rng=rng)])
-    windows, doors = detect_openings(points, [host_wall(exterior=True)], STOREY, station=station,
-                                     sensors=sensors, settings=SETTINGS)
+    return detect_openings(points, [host_wall(exterior=True)], STOREY, station=station, sensors=sensors,
+                           settings=SETTINGS)
+
+
+def test_a_shadow_beside_a_window_does_not_widen_it():
+    windows, doors = _window_beside_a_wardrobe(9)
     assert doors == ()
     (w,) = windows
     assert abs(w.width - 1.2) <= 0.03 and abs(w.position[0] - 1.8) <= 0.03
+
+
+def test_a_window_jamb_no_station_saw_is_reported_unseen_with_a_lower_confidence():
+    (hidden,), _ = _window_beside_a_wardrobe(9)
+    assert hidden.unseen_edges == ("end",)          # the wall's direction runs from the window to the wardrobe
+    assert hidden.confidence == pytest.approx(0.75)  # three of its four edges seen
+    points, walls, storey, station, sensors = _open_window(1)
+    (seen,), _ = detect_openings(points, walls, storey, station=station, sensors=sensors, settings=SETTINGS)
+    assert seen.unseen_edges == () and seen.confidence == 1.0
 
 
 def test_a_window_in_a_thick_wall_seen_only_on_its_reveals_and_sill_is_found():
