@@ -1,7 +1,8 @@
 """Import Windows / Import Doors: hosted in the walls found through their tags."""
 import pytest
 
-from tests.extension.revit_import_helpers import (FT, IMPORT, by_name, by_tag, run, settings)
+from tests.extension.revit_import_helpers import (FT, IMPORT, by_name, by_tag, folder, modified_sample, run, settings,
+                                                  yes)
 
 
 @pytest.fixture(scope="module")
@@ -78,3 +79,17 @@ def test_a_window_type_that_is_not_loaded_stops_with_an_alert_before_any_change(
     assert outcome.state["windows"] == []
     assert outcome.doc.undo_names == ["Scan2BIM: import walls"]
     assert "'Nope: Nope' is not loaded" in outcome.alerts[0]
+
+
+def test_a_window_with_an_edge_the_scan_did_not_see_says_so_in_the_report(tmp_path):
+    def hide_an_edge(docs):
+        props = docs["windows.geojson"]["features"][0]["properties"]
+        props["unseen_edges"], props["confidence"] = ["end"], 0.75
+
+    sample = modified_sample(tmp_path / "handoff", hide_an_edge)
+    walls = run("ImportWalls", [folder(sample), yes()])
+    outcome = run("ImportWindows", [folder(sample), yes()], doc=walls.doc)
+    rows = dict((row[2], row[4]) for row in outcome.result.output.tables[0]["rows"] if row[0] == "created")
+    first = sorted(rows)[0]
+    assert "the scan did not see its end edge: check the size on site" in rows[first]
+    assert all("did not see" not in detail for name, detail in rows.items() if name != first)

@@ -126,7 +126,8 @@ def create_opening(doc, item, base, kind, host, level, report, origin):
     """A new window or door in ``host`` (needs an open transaction).
 
     Returns ``(instance, notes)``; ``notes`` describes the door swing applied
-    (or why it could not be), empty for windows and doors without a swing.
+    (or why it could not be) and the edges the scan did not see, empty when
+    there is neither.
     """
     symbol = target_symbol(doc, base, kind, item, report)
     _activate(doc, symbol)
@@ -140,7 +141,14 @@ def create_opening(doc, item, base, kind, host, level, report, origin):
         _flips, refused = apply_swing(instance, item["swing"])
         notes.append(describe_swing(item["swing"]))
         notes.extend(refused)
+    if item.get("unseen_edges"):
+        notes.append(describe_unseen(item["unseen_edges"]))
     return instance, notes
+
+
+def describe_unseen(edges):
+    """``'the scan did not see its end edge: check the size on site'`` for the report."""
+    return "the scan did not see its {} edge: check the size on site".format(" and ".join(edges))
 
 
 def update_opening(doc, instance, item, base, kind, level, report, tolerance, origin):
