@@ -42,7 +42,7 @@ from .fit_faces import fit_faces
 from .find_holes import THROUGH, face_points, find_holes
 from .measure_openings import Measured, Reveal, measure_opening
 from .project_to_wall import PlanIndex, WallPoints, project_cells, wall_frame
-from .trace_rays import estimate_sensors, sort_stations, trace_rays
+from .trace_rays import estimate_sensors, ray_sample, sort_stations, trace_rays
 
 log = logging.getLogger(__name__)
 
@@ -222,9 +222,9 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
     return sorted(kept, key=lambda f: f.u0)
 
 
-def _sensors(points, rows, station, sensors, floor, settings):
-    """Known sensor positions, with the unknown ones estimated from the storey's points (``rows``, or all)."""
-    count = int(np.max(station)) + 1 if station is not None and len(station) else 1
+def _sensors(points, rows, station, count, sensors, floor, settings):
+    """Known sensor positions of ``count`` stations, with the unknown ones estimated from the points ``rows``
+    of ``points`` (``station`` is each point's station)."""
     out = np.full((count, 3), np.nan)
     if sensors is not None:
         known = np.asarray(sensors, dtype=np.float64)[:count]
@@ -238,24 +238,32 @@ def _sensors(points, rows, station, sensors, floor, settings):
     return out
 
 
-def _stations(points, rows, station, sensors, floor, settings):
-    """The sensors (:func:`_sensors`) and the stations' points sorted around them (:func:`.sort_stations`)."""
-    sensors = _sensors(points, rows, station, sensors, floor, settings)
-    return sensors, sort_stations(points, station=station, sensors=sensors, settings=settings)
+def _stations(points, low, high, station, sensors, floor, settings):
+    """The sensors and the stations' points sorted around them (:func:`.sort_stations`).
+
+    Unknown sensors are estimated (:func:`_sensors`) from the points that are traced, those from height
+    ``low`` to ``high``: all the storey's points when there are at most ``ray_points``, an even sample of them
+    otherwise (the density peak above a sensor shows in a sample as well).
+    """
+    count = int(np.max(station)) + 1 if station is not None and len(station) else 1
+    sample = ray_sample(points, station=station, settings=settings)
+    z = sample[0][:, 2]
+    rows = np.flatnonzero((z >= low) & (z <= high))
+    sensors = _sensors(sample[0], rows, sample[1], count, sensors, floor, settings)
+    return sensors, sort_stations(points, station=station, sensors=sensors, settings=settings, sample=sample)
 
 
 def _storey_rows(points, low, high, *, slabs=(), band=0.0):
-    """The rows of ``points`` from height ``low`` to ``high``, and those of them farther than ``band`` from
-    every height in ``slabs`` (the floor and ceiling: the walls' points without the slabs'); ``None`` for all
-    the rows. One thread: two halves at once were slower (the work is memory-bound)."""
+    """The rows of ``points`` from height ``low`` to ``high`` farther than ``band`` from every height in
+    ``slabs`` (the floor and ceiling: the walls' points without the slabs'); ``None`` for all the rows.
+    One thread: two halves at once were slower (the work is memory-bound)."""
     z = points[:, 2]
-    inside = (z >= low) & (z <= high)
-    off = inside.copy()
+    keep = (z >= low) & (z <= high)
     if band > 0.0:
         for h in slabs:
-            off &= np.abs(z - h) > band
-    rows, walls = np.flatnonzero(inside), np.flatnonzero(off)
-    return (None if len(rows) == len(z) else rows), (None if len(walls) == len(z) else walls)
+            keep &= np.abs(z - h) > band
+    rows = np.flatnonzero(keep)
+    return None if len(rows) == len(z) else rows
 
 
 def _each(pool, work, items, sizes):
@@ -301,13 +309,13 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
     frames = [wall_frame(w, floor=storey.floor) for w in mine]
     top = max(f.floor + f.height for f in frames)
     with ThreadPoolExecutor(max_workers=settings.threads) if settings.threads > 1 else nullcontext() as pool:
-        # the storey's rows of the points (None: all of them), indexed without a copy
-        rows, wall_rows = _storey_rows(points, storey.floor - settings.face_outside, top + settings.face_outside,
-                                       slabs=(storey.floor, storey.ceiling), band=settings.slab_band)
-        # the sensors are estimated, and each station's points sorted around its sensor, while the points are
-        # indexed and the walls' points gathered (in the pool's other thread, and in this one once it is free)
-        ahead = lambda: _stations(points, rows, station, sensors, storey.floor, settings)  # noqa: E731
+        low, high = storey.floor - settings.face_outside, top + settings.face_outside
+        # the sensors are estimated, and each station's points sorted around its sensor, while the walls'
+        # points are taken, indexed and gathered (in the pool's other thread, and in this one once it is free)
+        ahead = lambda: _stations(points, low, high, station, sensors, storey.floor, settings)  # noqa: E731
         known = pool.submit(ahead) if pool is not None else None
+        # the rows of the walls' points (None: all of them), indexed without a copy
+        wall_rows = _storey_rows(points, low, high, slabs=(storey.floor, storey.ceiling), band=settings.slab_band)
         index = PlanIndex(points, cell=settings.index_cell, rows=wall_rows)
         # the faces where the points are: openings are measured in these frames, placed on the walls' own lines
         fitted, nears = zip(*_each(pool, lambda f: _near_fitted(points, index, f, settings), frames,

@@ -165,14 +165,22 @@ class Stations:
     az: tuple
 
 
-def sort_stations(points, *, station, sensors, settings):
-    """The even sample of at most ``ray_points`` of ``points`` that :func:`trace_rays` traces, each station's
-    points sorted by azimuth around its sensor: a :class:`Stations`. It needs no wall, so it can be
-    made while the walls' points are gathered."""
+def ray_sample(points, *, station, settings):
+    """The even sample of at most ``ray_points`` of ``points`` that :func:`trace_rays` traces, and the
+    station of each of its points: ``(pts, st)``."""
     stride = max(1, int(math.ceil(len(points) / settings.ray_points)))
     # every stride-th row: a strided slice copied, faster than gathering its rows
     pts = np.ascontiguousarray(points[::stride])
     st = np.zeros(len(pts), dtype=np.int64) if station is None else np.asarray(station)[::stride].astype(np.int64)
+    return pts, st
+
+
+def sort_stations(points, *, station, sensors, settings, sample=None):
+    """The even sample of at most ``ray_points`` of ``points`` that :func:`trace_rays` traces, each station's
+    points sorted by azimuth around its sensor: a :class:`Stations`. It needs no wall, so it can be
+    made while the walls' points are gathered. ``sample`` is :func:`ray_sample` of the same points, if
+    already taken."""
+    pts, st = ray_sample(points, station=station, settings=settings) if sample is None else sample
     order = _stable_order(st)
     order = np.arange(len(st)) if order is None else order
     bounds = np.searchsorted(st[order], np.arange(len(sensors) + 1))
