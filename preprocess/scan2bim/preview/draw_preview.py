@@ -3,8 +3,8 @@
 Each plan shows the point density of the storey's wall slice seen from above
 (when known), the walls drawn with their thickness and their ids, the windows
 (thin lines in the wall) and doors (the leaf and its swing arc where the leaf
-was seen) with architect's plan symbols, and the rooms with their names and
-areas. The density is stored beside the PNGs (``density_<n>.npz``) so that
+was seen) with architect's plan symbols, a red ``?`` at each opening edge no
+station saw, and the rooms with their names and areas. The density is stored beside the PNGs (``density_<n>.npz``) so that
 ``scan2bim preview`` can redraw the plans later without the cloud.
 """
 import logging
@@ -136,6 +136,21 @@ def _draw_door(ax, wall, opening):
             lw=0.7, ls=(0, (3, 2)), zorder=5)
 
 
+UNSEEN_COLOUR = "#d0342c"
+
+
+def _mark_unseen(ax, wall, opening):
+    """A red ``?`` at each edge of ``opening`` no station saw: at a jamb for ``start`` / ``end``, at the
+    middle for ``head`` / ``sill`` (the size there is a lower bound; check it on site)."""
+    u, _ = _unit(wall)
+    centre = np.asarray(opening.position)
+    spots = {"start": centre - u * opening.width / 2, "end": centre + u * opening.width / 2}
+    for edge in opening.unseen_edges:
+        at = spots.get(edge, centre)
+        ax.text(at[0], at[1], "?", color=UNSEEN_COLOUR, fontsize=8, fontweight="bold", ha="center", va="center",
+                zorder=8)
+
+
 def draw_level(handoff, level, *, density=None):
     """A matplotlib figure of the plan of ``level`` (a :class:`~scan2bim.handoff.model.Level`)."""
     plt = _pyplot()
@@ -190,6 +205,7 @@ def draw_level(handoff, level, *, density=None):
         if host is None:
             continue
         (_draw_door if o.kind == "door" else _draw_window)(ax, host, o)
+        _mark_unseen(ax, host, o)
     ax.set_xlim(lo[0], hi[0])
     ax.set_ylim(lo[1], hi[1])
     ax.set_aspect("equal")

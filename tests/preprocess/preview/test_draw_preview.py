@@ -20,3 +20,24 @@ def test_a_density_raster_survives_its_round_trip(tmp_path):
     back = load_density(density_file(tmp_path, 0))
     assert (back.x0, back.y0, back.cell) == (1.5, -2.0, 0.05) and back.values.tolist() == r.values.tolist()
     assert load_density(density_file(tmp_path, 1)) is None
+
+
+def test_an_opening_edge_no_station_saw_is_marked_at_that_jamb(sample_handoff):
+    import dataclasses
+
+    from scan2bim.preview.draw_preview import draw_level
+    handoff = read_handoff(sample_handoff)
+    window = handoff.windows[0]
+    hidden = dataclasses.replace(window, unseen_edges=("end",), confidence=0.75)
+    level = next(lv for lv in handoff.manifest.levels if lv.name == window.level)
+    host = next(w for w in handoff.walls if w.id == window.host_wall_id)
+
+    def marks(h):
+        fig = draw_level(h, level)
+        return [t.get_position() for t in fig.axes[0].texts if t.get_text() == "?"]
+
+    assert marks(handoff) == []
+    (mark,) = marks(dataclasses.replace(handoff, windows=(hidden,) + handoff.windows[1:]))
+    d = np.subtract(host.end, host.start) / host.length
+    end_jamb = np.asarray(window.position) + d * window.width / 2
+    assert np.allclose(mark, end_jamb)
