@@ -253,17 +253,25 @@ def _stations(points, low, high, station, sensors, floor, settings):
     return sensors, sort_stations(points, station=station, sensors=sensors, settings=settings, sample=sample)
 
 
+#: Points taken at a time by the passes over the whole cloud: a chunk's few arrays stay in the cache, where
+#: whole-cloud temporaries would each be read from memory again.
+CHUNK = 1 << 18
+
+
 def _storey_rows(points, low, high, *, slabs=(), band=0.0):
     """The rows of ``points`` from height ``low`` to ``high`` farther than ``band`` from every height in
     ``slabs`` (the floor and ceiling: the walls' points without the slabs'); ``None`` for all the rows.
-    One thread: two halves at once were slower (the work is memory-bound)."""
-    z = points[:, 2]
-    keep = (z >= low) & (z <= high)
-    if band > 0.0:
-        for h in slabs:
-            keep &= np.abs(z - h) > band
-    rows = np.flatnonzero(keep)
-    return None if len(rows) == len(z) else rows
+    In chunks of ``CHUNK`` points, in one thread (the work is memory-bound: two threads were slower)."""
+    parts = []
+    for start in range(0, len(points), CHUNK):
+        z = points[start:start + CHUNK, 2]
+        keep = (z >= low) & (z <= high)
+        if band > 0.0:
+            for h in slabs:
+                keep &= np.abs(z - h) > band
+        parts.append(np.flatnonzero(keep) + start)
+    rows = np.concatenate(parts) if parts else np.zeros(0, dtype=np.int64)
+    return None if len(rows) == len(points) else rows
 
 
 def _each(pool, work, items, sizes):
