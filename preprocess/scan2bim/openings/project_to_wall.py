@@ -65,11 +65,10 @@ def wall_frame(wall, *, floor):
 class PlanIndex:
     """Rows of ``points`` sorted by plan cell (``cell`` metres), to gather the points near a rectangle fast.
 
-    ``rows`` (optional, increasing) indexes only those rows, without copying the points; the passes over
-    them take ``chunk`` points at a time.
+    ``rows`` (optional, increasing) indexes only those rows, without copying the points.
     """
 
-    def __init__(self, points, *, cell, rows=None, chunk=1 << 18):
+    def __init__(self, points, *, cell, rows=None):
         self.points = points
         self.cell = float(cell)
         if len(points) == 0 or (rows is not None and len(rows) == 0):
@@ -79,24 +78,22 @@ class PlanIndex:
             self.starts = np.zeros(1, dtype=np.int64)
             self.sorted_xy, self.sorted_z = np.zeros((0, 2)), np.zeros(0)
             return
-        size = len(points) if rows is None else len(rows)
-        rows = None if rows is None else np.asarray(rows)
-
-        def plan(a, b):                       # the plan coordinates of the indexed points a to b
-            return points[a:b, :2] if rows is None else points[rows[a:b], :2]
-
-        # a chunk at a time (a chunk's temporaries stay in the cache): the plan's corners, then each point's cell
-        lo, hi = np.full(2, np.inf), np.full(2, -np.inf)
-        for a in range(0, size, chunk):
-            xy = plan(a, a + chunk)
-            lo, hi = np.minimum(lo, xy.min(axis=0)), np.maximum(hi, xy.max(axis=0))
-        self.lo = lo
-        self.shape = tuple(int(x) + 1 for x in (hi - lo) / self.cell)     # floor((x - lo) / cell) of the farthest
+        cells, lo = [], []
+        for k in (0, 1):                      # one column at a time: a 65 M point storey keeps few temporaries
+            x = points[:, k] if rows is None else points[rows, k]
+            lo.append(x.min())
+            cells.append(self._cells(x, lo[-1]))
+            del x
+        self.lo = np.array(lo)
+        i, j = cells
+        del cells
+        self.shape = (int(i.max()) + 1, int(j.max()) + 1)
         count = self.shape[0] * self.shape[1]
-        key = np.empty(size, dtype=np.min_scalar_type(count - 1))
-        for a in range(0, size, chunk):
-            ij = ((plan(a, a + chunk) - lo) / self.cell).astype(np.int64)   # x - lo >= 0: truncation is the floor
-            key[a:a + chunk] = ij[:, 0] * self.shape[1] + ij[:, 1]
+        key = i.astype(np.int64) if count > 2 ** 31 - 1 else i
+        key *= self.shape[1]
+        key += j
+        del i, j
+        key = key.astype(np.min_scalar_type(count - 1))
         # a stable sort of small keys is a radix sort (their order within a cell is kept)
         order = np.argsort(key, kind="stable")
         # where each cell's run begins among the sorted keys (the cells' counts' running sum, without bincount's
@@ -110,6 +107,12 @@ class PlanIndex:
         # whole rows taken at once are faster than each column's fancy index
         taken = np.take(points, self.order, axis=0)
         self.sorted_xy, self.sorted_z = taken[:, :2], taken[:, 2]
+
+    def _cells(self, x, lo):
+        """The cell numbers of coordinates ``x`` (at least ``lo``): floor((x - lo) / cell), one pass each."""
+        x = x - lo
+        x /= self.cell
+        return x.astype(np.int32 if x.max() < 2 ** 31 - 1 else np.int64)    # x >= 0: truncation is the floor
 
     def rows_near_segment(self, a, b, reach):
         """Rows of the points in the cells within ``reach`` (plus half a cell's diagonal) of the segment a-b."""

@@ -252,10 +252,6 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0, pool=N
     return out
 
 
-#: Rays handled at a time within one station's wedge toward a wall.
-RAY_CHUNK = 1 << 16
-
-
 def _one_station(sensor, ids, rel, az, frames, on_wall, settings, extend):
     """One station's rays at each of ``frames`` (its points' rows ``ids``, offsets ``rel`` from the sensor and
     azimuths ``az``, sorted by azimuth): per frame the six arrays of :class:`WallRays`, and its view
@@ -275,10 +271,9 @@ def _one_station(sensor, ids, rel, az, frames, on_wall, settings, extend):
             delta = (az_b - az_a + math.pi) % (2 * math.pi) - math.pi
             lo = az_a if delta > 0 else az_b
             chunks, into = [], 0
-            # each wedge a piece at a time: the pieces' temporaries stay in the cache
-            pieces = [(i0, min(i0 + RAY_CHUNK, w1)) for w0, w1 in _wedges(az, lo, abs(delta))
-                      for i0 in range(w0, w1, RAY_CHUNK)]
-            for i0, i1 in pieces:
+            for i0, i1 in _wedges(az, lo, abs(delta)):
+                if i1 <= i0:
+                    continue
                 r = rel[i0:i1]
                 dn = r[:, :2] @ f.normal
                 depth = (n_s + dn) * sign            # > half in front of the near face, < -half beyond the far one
