@@ -27,7 +27,7 @@ import logging
 import math
 from concurrent.futures import ThreadPoolExecutor
 from contextlib import nullcontext
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import shapely
@@ -180,6 +180,23 @@ def _near_fitted(points, index, frame, settings):
     return fit, WallPoints(u[near], n_wide[keep], v[near], rows[near])
 
 
+def _leaf_jamb(near, frame, m, settings):
+    """``m`` (an open door's :class:`Measured` without a leaf beside it) and its swing, or, when a leaf stands
+    at the jamb where a face stopped short of the cells rays crossed or nothing hid (``m.shadowed``), the door
+    with that jamb and the leaf's swing: the face stopped at the leaf's shadow."""
+    edges = dict(zip(("u0", "u1"), (m.u0, m.u1)))
+    edges.update(m.shadowed)
+    swing = door_swing(near, frame, edges["u0"], edges["u1"], settings=settings)
+    if swing is None:
+        return m, None
+    hinge = "u0" if swing.hinge == "start" else "u1"
+    # the leaf pins its hinge jamb; a jamb moved on the other side stays unseen
+    unseen = m.unseen + tuple(k for k, _ in m.shadowed if k != hinge)
+    log.info("wall %s: door at %.2f-%.2f m: its leaf stands at %.2f m, where the face's shadow ends",
+             frame.wall_id, edges["u0"], edges["u1"], edges[hinge])
+    return replace(m, u0=edges["u0"], u1=edges["u1"], unseen=unseen), swing
+
+
 def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
     faces = face_points(near, frame, settings=settings)
     holes = find_holes(near, crossing, frame, settings=settings, faces=faces)
@@ -201,6 +218,8 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
             continue
         kind, state = what
         swing = door_swing(near, frame, m.u0, m.u1, settings=settings) if state == "open" else None
+        if state == "open" and swing is None and m.shadowed:
+            m, swing = _leaf_jamb(near, frame, m, settings)
         found.append(_Found(frame, kind, state, m.u0, m.u1, m.v0, m.v1, hole.rays, swing, m.thickness, m.centre,
                             m.unseen))
     sensor_u = _sensor_u(near, frame, seen_by, sensors)

@@ -51,6 +51,9 @@ class Measured:
     thickness: float
     centre: float
     unseen: tuple = ()
+    #: ``(edge, u)`` of the jambs where a face stopped at least ``shadow_edge`` short of the cells rays crossed
+    #: or nothing hid (``u``), a shadow between: a window's jamb, or an open door leaf's shadow
+    shadowed: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -151,7 +154,7 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
             got[key] = reveal[key] if reveal[key] is not None else float(np.mean(values)) if values else coarse[key]
             if reveal[key] is None and not values:
                 unseen.append(key)
-        return got, unseen, faces
+        return got, unseen, faces, [key for key in edges if reveal[key] is not None]
 
     # an edge no reveal or face shows is where the hole's cells rays passed through or nothing hid end (the
     # opening reaches at least that far; a shadow may hide more of it); a hole reaching the floor stands on it
@@ -159,17 +162,25 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
     coarse = dict(zip(("u0", "u1", "v0", "v1"), (float(x) for x in known)))
     if hv0 <= settings.door_max_sill:
         coarse["v0"] = 0.0
-    got, unseen, faces = measure(hu0, hu1, hv0, hv1)
+    got, unseen, faces, revealed = measure(hu0, hu1, hv0, hv1)
     # the hole's coarse rows may reach below the sill or above the head (and its columns beyond the jambs):
     # a face there is the wall under the window, not beside it, so the edges are measured again in the rows
     # and columns of the opening just measured
     if got["u1"] - got["u0"] > 2 * c and got["v1"] - got["v0"] > 2 * c:
-        got, unseen, faces = measure(got["u0"], got["u1"], got["v0"], got["v1"])
+        got, unseen, faces, revealed = measure(got["u0"], got["u1"], got["v0"], got["v1"])
+    # a face stopping well short of the hole's cells that rays crossed or nothing hid, with a shadow between:
+    # the jamb, or a shadow's edge (an open leaf's beside its hinge jamb) with the jamb hidden behind it
+    shadowed = ()
+    if hole.visible is not None and settings.edges_from != "rays":
+        shadowed = tuple((key, float(edge)) for key, edge, sign in (("u0", hole.visible[0], 1.0),
+                                                                    ("u1", hole.visible[1], -1.0))
+                         if key not in unseen and key not in revealed
+                         and (edge - got[key]) * sign >= settings.shadow_edge)
     if rays is not None and through:
         got = _cover_rays(got, rays, around, settings)
     thickness, centre = _reveal_thickness(near, got, settings) if faces else (float("nan"), float("nan"))
     return Measured(got["u0"], got["u1"], max(0.0, got["v0"]), min(frame.height, got["v1"]), faces,
-                    thickness, centre, tuple(unseen))
+                    thickness, centre, tuple(unseen), shadowed)
 
 
 def _cover_rays(edges, rays, box, settings):

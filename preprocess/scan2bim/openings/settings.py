@@ -110,6 +110,10 @@ class OpeningSettings:
                                    "points) when the edge is measured.", low=0.0, high=0.2)
     edge_row_quantile: float = setting(0.75, "An edge is this quantile of the rows' last points before the "
                                        "hole (rows hidden by furniture end farther out).", low=0.5, high=1.0)
+    shadow_edge: float = setting(0.1, "An open door without a leaf beside it, whose face stops this far (m) or "
+                                 "more outside its cells that rays crossed or nothing hid: a leaf standing where "
+                                 "those cells begin is its hinge jamb (the face stopped at the leaf's shadow).",
+                                 low=0.02, high=1.0)
     min_edge_points: int = setting(8, "Fewest face points that measure an edge on one face.", low=1, high=1000)
     reveal_spread: float = setting(0.02, "A reveal's points lie on one plane across the wall: their position "
                                    "along the wall (or height) varies at most this (m, inter-quartile range).",

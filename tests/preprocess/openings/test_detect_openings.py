@@ -235,3 +235,26 @@ def test_leaving_the_floor_and_ceiling_out_of_the_walls_points_gives_the_same_op
     assert left_out.width == pytest.approx(kept.width, abs=0.005)
     assert left_out.height == pytest.approx(kept.height, abs=0.005)
     assert left_out.position == pytest.approx(kept.position, abs=0.005)
+
+
+def test_an_open_leaf_standing_where_the_seen_cells_begin_is_the_hinge_jamb_the_face_stopped_short_of():
+    from scan2bim.openings.detect_openings import _leaf_jamb
+    from scan2bim.openings.door_swing import door_swing
+    from scan2bim.openings.measure_openings import Measured
+    from scan2bim.openings.project_to_wall import WallPoints, wall_frame
+
+    frame = wall_frame(host_wall(), floor=0.0)
+    rng = np.random.default_rng(11)
+    # the leaf, open square to the wall at the hinge jamb (2.0 m along it), on the left side
+    depth, v = np.meshgrid(np.arange(0.1, 0.85, 0.01), np.arange(0.0, 2.05, 0.01))
+    leaf = WallPoints(np.full(depth.size, 2.0) + rng.normal(0.0, 0.002, depth.size), HALF + 0.02 + depth.ravel(),
+                      v.ravel(), np.arange(depth.size))
+    # the face stopped 0.25 m short of the hinge (the leaf's shadow), the seen cells begin at the jamb
+    short = Measured(1.75, 2.9, 0.0, 2.1, 1, float("nan"), float("nan"), shadowed=(("u0", 2.0),))
+    assert door_swing(leaf, frame, short.u0, short.u1, settings=SETTINGS) is None    # no leaf beside 1.75 m
+    door, swing = _leaf_jamb(leaf, frame, short, SETTINGS)
+    assert (door.u0, door.u1) == (2.0, 2.9) and door.unseen == ()
+    assert swing is not None and (swing.hinge, swing.side) == ("start", "left")
+    # no leaf there: the face's edge stands, nothing is claimed
+    nothing = WallPoints(np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0, dtype=np.int64))
+    assert _leaf_jamb(nothing, frame, short, SETTINGS) == (short, None)
