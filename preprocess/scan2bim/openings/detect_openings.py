@@ -337,16 +337,16 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
     top = max(f.floor + f.height for f in frames)
     with ThreadPoolExecutor(max_workers=settings.threads) if settings.threads > 1 else nullcontext() as pool:
         low, high = storey.floor - settings.face_outside, top + settings.face_outside
-        # the sensors are estimated, and each station's points sorted around its sensor, while the walls'
-        # points are taken, indexed and gathered (in the pool's other thread, and in this one once it is free)
+        # the sensors are estimated, and each station's points sorted around its sensor, in the pool while the
+        # walls' points are taken, indexed and gathered in this thread
         ahead = lambda: _stations(points, low, high, station, sensors, storey.floor, settings)  # noqa: E731
         known = pool.submit(ahead) if pool is not None else None
         # the rows of the walls' points (None: all of them), indexed without a copy
         wall_rows = _storey_rows(points, low, high, slabs=(storey.floor, storey.ceiling), band=settings.slab_band)
         index = PlanIndex(points, cell=settings.index_cell, rows=wall_rows)
         # the faces where the points are: openings are measured in these frames, placed on the walls' own lines
-        fitted, nears = zip(*_each(pool, lambda f: _near_fitted(points, index, f, settings), frames,
-                                   [f.length for f in frames]))
+        # (in this thread: gathering is memory-bound, and two threads at it took twice as long as one)
+        fitted, nears = zip(*[_near_fitted(points, index, f, settings) for f in frames])
         sensors, stations = known.result() if known is not None else ahead()
         crossings = trace_rays(points, fitted, station=station, sensors=sensors, settings=settings,
                                extend=settings.max_fragment_gap, pool=pool, stations=stations)
