@@ -28,7 +28,9 @@ when
 Its edges are where the face (or casing) resumes beside and above the leaf,
 within ``jamb_search`` of the leaf's last points (a jamb seen at a slant hides
 the leaf's edge), else where the leaf's points stop (medians over rows or
-columns), averaged over both sides when both saw it.
+columns); when both sides saw it, a jamb where a side saw the face resume
+is taken over a leaf's last points, two leaves' edges give the outermost, and
+the head is their average.
 
 >>> import numpy as np
 >>> from scan2bim.handoff.model import Wall
@@ -88,7 +90,8 @@ def _bounded(face, recess, sl, settings):
 
 
 def _one_side(u, v, depth, frame, settings):
-    """Closed door rectangles ``(u0, u1, v0, v1, share)`` seen on one side (``depth`` behind its face)."""
+    """Closed doors seen on one side (``depth`` behind its face): ``((u0, u1, v0, v1, share), (seen0, seen1))``
+    each, ``seen`` telling whether that jamb is where the face resumes (else the leaf's last points)."""
     cell = settings.cell
     shape = (max(1, int(math.ceil(frame.length / cell))), max(1, int(math.ceil(frame.height / cell))))
     on_face = (depth >= -settings.face_outside) & (depth < settings.min_recess)
@@ -126,6 +129,7 @@ def _one_side(u, v, depth, frame, settings):
         # where the face (or casing) stops is the clear opening: the leaf's edge may hide behind the jamb
         fu, fv = u[on_face], v[on_face]
         rows = (fv >= sl[1].start * cell + cell) & (fv <= edges[2] - cell)
+        jambs = []                  # whether each jamb is where the face resumes (else the leaf's last points)
         for k, (values, across, keep, upper) in enumerate((
                 (fu, fv, rows & (fu >= edges[0] - settings.jamb_search) & (fu <= edges[0]), True),
                 (fu, fv, rows & (fu <= edges[1] + settings.jamb_search) & (fu >= edges[1]), False),
@@ -133,8 +137,29 @@ def _one_side(u, v, depth, frame, settings):
                  & (fv <= edges[2] + settings.jamb_search), False))):
             if keep.sum() >= settings.min_edge_points:
                 edges[k] = _edge(values[keep], across[keep], cell, upper)
-        out.append((edges[0], edges[1], 0.0, edges[2], share))
+            jambs.append(bool(keep.sum() >= settings.min_edge_points))
+        out.append(((edges[0], edges[1], 0.0, edges[2], share), tuple(jambs[:2])))
     return out
+
+
+def _merge_sides(a, b):
+    """One closed door from what the two sides saw of it, ``(rectangle, (jamb seen at u0, at u1))`` each.
+
+    A jamb where a side saw the face resume beats the leaf's last points (a jamb seen at a slant hides
+    the leaf's edge); two of a kind are averaged, except two leaves' edges, where the outermost is taken
+    (the hidden part of a leaf is never seen, the rest always is). The head and share are averaged.
+    """
+    (ra, ja), (rb, jb) = a, b
+    jambs = []
+    for k, outer in ((0, min), (1, max)):
+        if ja[k] != jb[k]:
+            jambs.append(ra[k] if ja[k] else rb[k])
+        elif ja[k]:
+            jambs.append((ra[k] + rb[k]) / 2.0)
+        else:
+            jambs.append(outer(ra[k], rb[k]))
+    rect = (jambs[0], jambs[1], 0.0, (ra[3] + rb[3]) / 2.0, (ra[4] + rb[4]) / 2.0)
+    return rect, (ja[0] or jb[0], ja[1] or jb[1])
 
 
 def find_closed_doors(near, side, frame, *, settings):
@@ -160,9 +185,9 @@ def find_closed_doors(near, side, frame, *, settings):
         depth = frame.half - sign * near.n[mine]
         found += _one_side(near.u[mine], near.v[mine], depth, frame, settings)
     merged = []
-    for f in sorted(found, key=lambda f: f[0]):
-        if merged and f[0] < merged[-1][1] and f[1] > merged[-1][0]:
-            merged[-1] = tuple((a + b) / 2.0 for a, b in zip(merged[-1], f))
+    for f in sorted(found, key=lambda f: f[0][0]):
+        if merged and f[0][0] < merged[-1][0][1] and f[0][1] > merged[-1][0][0]:
+            merged[-1] = _merge_sides(merged[-1], f)
         else:
             merged.append(f)
-    return tuple(Hole(RECESS, u0, u1, v0, v1, 0, share) for u0, u1, v0, v1, share in merged)
+    return tuple(Hole(RECESS, u0, u1, v0, v1, 0, share) for (u0, u1, v0, v1, share), _ in merged)

@@ -85,3 +85,23 @@ def test_points_of_the_other_face_seen_from_the_far_side_are_not_a_recess():
     left[:, 1] -= 0.07
     right[:, 1] += 0.07
     assert tuple(_detect([left, right], [0, 1], thin)) == ((), ())
+
+
+def test_a_closed_door_seen_from_both_sides_keeps_the_jamb_one_side_saw_where_the_other_saw_it_at_a_slant():
+    from scan2bim.handoff.model import Wall
+    from scan2bim.openings.find_closed_doors import find_closed_doors
+    from scan2bim.openings.project_to_wall import WallPoints, wall_frame
+    from scan2bim.openings.settings import OpeningSettings
+
+    frame = wall_frame(Wall("W1", "Level 0", (0.0, 0.0), (4.0, 0.0), 0.12, 2.6), floor=0.0)
+    u, v = [g.ravel() for g in np.meshgrid(np.arange(0.005, 4.0, 0.01), np.arange(0.005, 2.6, 0.01))]
+    leaf = (u > 1.5) & (u < 2.4) & (v < 2.1)
+    left = WallPoints(u, np.where(leaf, 0.03, 0.06), v, np.arange(u.size))
+    # from the right, a wall meeting this one hides the face left of the door and the leaf's first 0.2 m
+    hidden = (u > 1.0) & (u < 1.7)
+    right = WallPoints(u[~hidden], np.where(leaf, -0.03, -0.06)[~hidden], v[~hidden], np.arange((~hidden).sum()))
+    both = WallPoints(np.r_[left.u, right.u], np.r_[left.n, right.n], np.r_[left.v, right.v],
+                      np.arange(left.u.size + right.u.size))
+    side = np.r_[np.ones(left.u.size), -np.ones(right.u.size)]
+    (door,) = find_closed_doors(both, side, frame, settings=OpeningSettings())
+    assert abs(door.u0 - 1.5) <= 0.02 and abs(door.u1 - 2.4) <= 0.02
