@@ -5,6 +5,9 @@
 2. The peak memory of that run per input point (target < 200 bytes).
 3. What the openings add to that run: the openings stage's seconds against
    the other stages' (target <= 25 %).
+
+The large preset runs ``--repeat`` times (default 3), and (1) and (3) are
+the medians: on a shared machine one run may be twice as slow as the next.
 4. A 100 million point LAS file, made by tiling the large scan side by side and
    written in chunks: the run's peak memory (target <= 8 GB). Each copy's
    stations get their own ``point_source_id``, as in one scan of a bigger
@@ -15,6 +18,7 @@
 Each run is a separate ``scan2bim run --profile`` process, so that its peak
 memory (the child's maximum resident set) is its own.
 """
+import statistics
 import subprocess
 import sys
 import time
@@ -32,6 +36,9 @@ def add_arguments(parser):
     parser.add_argument("--seed", type=int, default=1, help="seed of the simulated large preset")
     parser.add_argument("--points", type=float, default=100e6, help="points in the tiled LAS file (default 1e8)")
     parser.add_argument("--skip-tiled", action="store_true", help="only measure the large preset")
+    parser.add_argument("--repeat", type=int, default=3, choices=range(1, 21), metavar="N",
+                        help="runs of the large preset, whose medians are reported (default 3: a shared machine's "
+                             "speed varies from run to run)")
 
 
 def _scan2bim(*args):
@@ -143,17 +150,25 @@ def run(args):
         print("simulating the large preset (seed %d) into %s ..." % (args.seed, large), flush=True)
         subprocess.run(_scan2bim("simulate", "--preset", "large", "--seed", args.seed, "-o", large), check=True)
     n = _points_in(cloud)
-    seconds, peak, out = _timed_run(cloud, work / "large_out")
-    print(out.rstrip())
-    print("(1) large preset: %d points in %.1f s = %.2f s per million points (target < 1.0)"
-          % (n, seconds, seconds / n * 1e6))
+    runs = []
+    for k in range(args.repeat):
+        seconds, peak, out = _timed_run(cloud, work / "large_out")
+        print(out.rstrip())
+        stages = stage_seconds(out)
+        openings = stages.get("detect_openings", 0.0)
+        runs.append((seconds, peak, openings, sum(stages.values()) - openings))
+        if args.repeat > 1:
+            print("run %d of %d: %.1f s, openings %.2f s against %.2f s for the other stages" % (
+                k + 1, args.repeat, seconds, openings, runs[-1][3]), flush=True)
+    seconds, peak = statistics.median(r[0] for r in runs), max(r[1] for r in runs)
+    of = " (median of %d runs)" % len(runs) if len(runs) > 1 else ""
+    print("(1) large preset: %d points in %.1f s = %.2f s per million points%s (target < 1.0)"
+          % (n, seconds, seconds / n * 1e6, of))
     print("(2) peak memory %.0f MB = %.0f bytes per input point (target < 200)" % (peak / 2**20, peak / n))
-    stages = stage_seconds(out)
-    openings = stages.get("detect_openings", 0.0)
-    rest = sum(stages.values()) - openings
-    if rest > 0:
-        print("(3) openings: %.2f s against %.2f s for the other stages = %.0f %% added (target <= 25 %%)"
-              % (openings, rest, 100.0 * openings / rest))
+    shares = [100.0 * r[2] / r[3] for r in runs if r[3] > 0]
+    if shares:
+        print("(3) openings add %.0f %% to the other stages' time%s; runs: %s (target <= 25 %%)"
+              % (statistics.median(shares), of, ", ".join("%.0f %%" % x for x in shares)))
     if args.skip_tiled:
         return 0
     tiled = work / "tiled.las"
