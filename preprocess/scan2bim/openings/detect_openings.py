@@ -197,6 +197,23 @@ def _leaf_jamb(near, frame, m, settings):
     return replace(m, u0=edges["u0"], u1=edges["u1"], unseen=unseen), swing
 
 
+def _on_the_floor(faces, m, frame, settings):
+    """``m`` (a measured opening) standing on the floor when it is a doorway whose foot no ray reached: door
+    high, its foot below ``door_suspect_sill`` and no wall's face (``faces``: their ``(u, v)``) under it
+    (a threshold, the floor's clutter, hid it); else ``m`` unchanged (with wall under it, it is left to
+    :func:`~.classify_holes.classify_hole`, which reports neither a door nor a window)."""
+    if not (settings.door_max_sill < m.v0 < settings.door_suspect_sill and m.v1 >= settings.door_min_height):
+        return m
+    fu, fv = faces
+    c = settings.cell
+    below = (fu >= m.u0 + c) & (fu <= m.u1 - c) & (fv < m.v0 - c)
+    if int(np.count_nonzero(below)) >= settings.min_edge_points:
+        return m
+    log.info("wall %s: opening at %.2f-%.2f m: no wall under its foot at %.2f m; a doorway", frame.wall_id,
+             m.u0, m.u1, m.v0)
+    return replace(m, v0=0.0)
+
+
 def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
     faces = face_points(near, frame, settings=settings)
     holes = find_holes(near, crossing, frame, settings=settings, faces=faces)
@@ -207,6 +224,8 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
     for hole in holes + closed:
         m = (measure_opening(near, frame, hole, crossing, settings=settings) if hole.kind == THROUGH
              else Measured(hole.u0, hole.u1, hole.v0, hole.v1, 1, float("nan"), float("nan")))
+        if hole.kind == THROUGH:
+            m = _on_the_floor(faces, m, frame, settings)
         what = classify_hole(hole, m, settings=settings)
         if what is None:
             log.debug("wall %s: hole %.2f-%.2f m x %.2f-%.2f m (%s, %d rays) is not an opening", frame.wall_id,

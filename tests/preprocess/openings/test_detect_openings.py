@@ -258,3 +258,19 @@ def test_an_open_leaf_standing_where_the_seen_cells_begin_is_the_hinge_jamb_the_
     # no leaf there: the face's edge stands, nothing is claimed
     nothing = WallPoints(np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0, dtype=np.int64))
     assert _leaf_jamb(nothing, frame, short, SETTINGS) == (short, None)
+
+
+def test_a_doorway_whose_foot_no_ray_reached_stands_on_the_floor_unless_wall_shows_under_it():
+    from scan2bim.openings.detect_openings import _on_the_floor
+    from scan2bim.openings.measure_openings import Measured
+    from scan2bim.openings.project_to_wall import wall_frame
+
+    frame = wall_frame(host_wall(), floor=0.0)
+    u, v = [g.ravel() for g in np.meshgrid(np.arange(0.005, 5.0, 0.015), np.arange(0.005, HEIGHT, 0.015))]
+    beside = (u < 2.0) | (u > 2.9) | (v > 2.1)                   # the face around a doorway 2.0-2.9 m
+    found = Measured(2.0, 2.9, 0.16, 2.1, 2, float("nan"), float("nan"))   # its foot (0.16 m) not reached
+    assert _on_the_floor((u[beside], v[beside]), found, frame, SETTINGS).v0 == 0.0
+    under = beside | (v < 0.16)                                  # the wall's face under it: a low opening
+    assert _on_the_floor((u[under], v[under]), found, frame, SETTINGS) == found
+    window = Measured(2.0, 2.9, 0.9, 2.1, 2, float("nan"), float("nan"))    # a window's sill stays
+    assert _on_the_floor((u[beside], v[beside]), window, frame, SETTINGS) == window
