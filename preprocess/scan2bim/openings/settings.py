@@ -138,9 +138,10 @@ class OpeningSettings:
     leaf_door_slack: float = setting(0.1, "An opening found from rays that is at most this much (m) narrower than "
                                      "the doorway behind a leaf is kept; a narrower one (the leaf hid part of "
                                      "it) gives way to the doorway.", low=0.0, high=1.0)
-    door_suspect_sill: float = setting(0.3, "A window whose sill is below this (m) and whose top reaches a door's "
-                                       "height is a door whose foot was hidden: it is left out, not reported as "
-                                       "a window.", low=0.0, high=1.0)
+    door_suspect_sill: float = setting(0.3, "A door-high opening whose foot no ray reached below this (m) is a "
+                                       "door whose foot was hidden: with no wall's face under it, it stands on "
+                                       "the floor; with one, it is left out, not reported as a window.",
+                                       low=0.0, high=1.0)
     # fragments
     max_fragment_gap: float = setting(2.5, "Two collinear walls whose ends are at most this far apart (m) "
                                       "with rays through the gap are one fragmented wall.", low=0.1, high=10.0)
