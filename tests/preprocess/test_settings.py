@@ -11,6 +11,7 @@ from scan2bim.errors import ConfigError
 @pytest.fixture
 def demo(monkeypatch):
     """A settings section of its own, registered only for the test."""
+    s.sections()        # every real section registered first: the copy restored afterwards must hold them all
     monkeypatch.setattr(s, "_SECTIONS", dict(s._SECTIONS))
 
     @s.section("demo")
@@ -87,6 +88,7 @@ def test_invalid_toml_and_a_missing_file_are_config_errors(demo, tmp_path):
 
 
 def test_a_section_must_be_a_frozen_dataclass(monkeypatch):
+    s.sections()
     monkeypatch.setattr(s, "_SECTIONS", dict(s._SECTIONS))
     with pytest.raises(TypeError, match="must be a frozen dataclass"):
         @s.section("loose")
