@@ -104,11 +104,16 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
     Each edge is measured first on its reveal (a jamb, the sill's top, the
     lintel's soffit: points on one plane inside the wall's thickness), which
     furniture in front of the wall rarely hides; failing that, where the faces'
-    points stop (averaged over both faces where both were scanned); failing
-    that, it keeps the hole's coarse edge (with ``edges_from`` "rays", the edges are looked for, and
-    kept, around the cells rays passed through instead of the whole hole). ``rays`` (the wall's
-    :class:`~.trace_rays.WallRays`) passed through the opening, so its edges are
-    at least as far out as the rays that crossed it.
+    points stop (averaged over both faces where both were scanned), in the
+    rows and columns of the opening (measured twice: first in the hole's,
+    which may reach below its sill or above its head). An edge neither shows
+    is ``unseen``: it is where the hole's cells that rays crossed or nothing hid
+    end (with ``edges_from`` "rays", a sparse scan's, the edges are looked for,
+    and kept, around the cells rays passed through instead of the whole hole).
+    A jamb whose face stops at least ``shadow_edge`` short of those cells is
+    ``shadowed`` (the caller decides: an open door's leaf may stand there).
+    ``rays`` (the wall's :class:`~.trace_rays.WallRays`) passed through the
+    opening, so its edges are at least as far out as the rays that crossed it.
     """
     s, c = settings.edge_search, settings.cell
     # a sparse scan's empty cells may just be unscanned: its hole runs on beyond the opening, so the edges are
