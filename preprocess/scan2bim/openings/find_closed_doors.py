@@ -51,14 +51,7 @@ import math
 import numpy as np
 from scipy import ndimage
 
-from .find_holes import RECESS, Hole
-
-
-def _cells(u, v, shape, cell):
-    """Point counts of the (u, v) cells of a raster of ``shape``."""
-    i = np.clip((u / cell).astype(np.int64), 0, shape[0] - 1)
-    j = np.clip((v / cell).astype(np.int64), 0, shape[1] - 1)
-    return np.bincount(i * shape[1] + j, minlength=shape[0] * shape[1]).reshape(shape)
+from .find_holes import RECESS, Hole, cell_counts
 
 
 def _edge(values, across, cell, upper):
@@ -97,8 +90,8 @@ def _one_side(u, v, depth, frame, settings):
     on_face = (depth >= -settings.face_outside) & (depth < settings.min_recess)
     deepest = max(settings.max_recess, 2.0 * frame.half - settings.min_recess)
     in_recess = (depth >= settings.min_recess) & (depth <= deepest)
-    n_face = _cells(u[on_face], v[on_face], shape, cell)
-    n_recess = _cells(u[in_recess], v[in_recess], shape, cell)
+    n_face = cell_counts(u[on_face], v[on_face], shape, cell)
+    n_recess = cell_counts(u[in_recess], v[in_recess], shape, cell)
     recess = n_recess > n_face
     face = (n_face >= n_recess) & (n_face > 0)
     patch = ndimage.binary_closing(np.pad(recess, 2), structure=np.ones((3, 3), bool))[2:-2, 2:-2]

@@ -82,10 +82,25 @@ def face_points(near, frame, *, settings):
     return near.u[faces], near.v[faces]
 
 
-def _raster(u, v, shape, cell):
+def _cell_keys(u, v, shape, cell):
+    """The flat index of each (u, v) point's cell in a raster of ``shape`` (``cell`` metres; points beyond its
+    edges in its edge cells)."""
     i = np.clip((u / cell).astype(np.int64), 0, shape[0] - 1)
     j = np.clip((v / cell).astype(np.int64), 0, shape[1] - 1)
-    return np.bincount(i * shape[1] + j, minlength=shape[0] * shape[1]).reshape(shape)
+    return i * shape[1] + j
+
+
+def cell_counts(u, v, shape, cell):
+    """The point counts of the (u, v) cells of a raster of ``shape`` (:func:`_cell_keys`)."""
+    return np.bincount(_cell_keys(u, v, shape, cell), minlength=shape[0] * shape[1]).reshape(shape)
+
+
+def _block_counts(counts, block):
+    """``counts`` summed over square blocks of ``block`` cells (the last ones padded with zeros)."""
+    nb = (-(-counts.shape[0] // block), -(-counts.shape[1] // block))
+    padded = np.zeros((nb[0] * block, nb[1] * block), dtype=np.int64)
+    padded[:counts.shape[0], :counts.shape[1]] = counts
+    return padded.reshape(nb[0], block, nb[1], block).sum(axis=(1, 3))
 
 
 def _close(mask, cells):
@@ -137,10 +152,7 @@ def _close_sparse(solid, counts, settings):
     cell = settings.cell
     block = max(1, int(round(settings.spacing_block / cell)))
     top = max(settings.closing_cells, int(math.ceil(settings.max_closing / cell)))
-    nb = (-(-solid.shape[0] // block), -(-solid.shape[1] // block))
-    padded = np.zeros((nb[0] * block, nb[1] * block), dtype=np.int64)
-    padded[:solid.shape[0], :solid.shape[1]] = counts
-    n = padded.reshape(nb[0], block, nb[1], block).sum(axis=(1, 3))
+    n = _block_counts(counts, block)
     with np.errstate(divide="ignore"):
         k = block / np.sqrt(n)
     times = np.where(n > 0, np.clip(np.ceil(k / 2.0), settings.closing_cells, top), settings.closing_cells)
@@ -165,10 +177,8 @@ def _niche(near, frame, through, shape, settings):
         return np.zeros(shape, dtype=bool)
     _, _, inner = face_masks(near, frame, settings=settings)
     inner &= near.v > settings.door_max_sill
-    u, n, v = near.u[inner], near.n[inner], near.v[inner]
-    i = np.clip((u / settings.cell).astype(np.int64), 0, shape[0] - 1)
-    j = np.clip((v / settings.cell).astype(np.int64), 0, shape[1] - 1)
-    k = i * shape[1] + j
+    n = near.n[inner]
+    k = _cell_keys(near.u[inner], near.v[inner], shape, settings.cell)
     low, high = np.full(shape[0] * shape[1], np.inf), np.full(shape[0] * shape[1], -np.inf)
     np.minimum.at(low, k, n)
     np.maximum.at(high, k, n)
@@ -191,13 +201,10 @@ def _seen_through(views, shape, settings):
     out = np.zeros(shape, dtype=bool)
     size = max(1, int(math.ceil(settings.max_closing / cell)))
     block = max(1, int(round(settings.spacing_block / cell)))
-    nb = (-(-shape[0] // block), -(-shape[1] // block))
     for u, v in views:
         inside = (u >= 0) & (u <= shape[0] * cell) & (v >= 0) & (v <= shape[1] * cell)
-        counts = _raster(u[inside], v[inside], shape, cell)
-        padded = np.zeros((nb[0] * block, nb[1] * block), dtype=np.int64)
-        padded[:shape[0], :shape[1]] = counts
-        n = padded.reshape(nb[0], block, nb[1], block).sum(axis=(1, 3))
+        counts = cell_counts(u[inside], v[inside], shape, cell)
+        n = _block_counts(counts, block)
         if not (n > 0).any():
             continue
         spacing = float(np.median(block / np.sqrt(n[n > 0])))       # in cells
@@ -249,17 +256,17 @@ def find_holes(near, rays, frame, *, settings, faces=None):
     if len(near.u) == 0:
         return ()
     fu, fv = face_points(near, frame, settings=settings) if faces is None else faces
-    counts = _raster(fu, fv, shape, cell)
+    counts = cell_counts(fu, fv, shape, cell)
     solid = _close_sparse(counts > 0, counts, settings)
     cu, cv = rays.u, rays.v
     inside = (cu >= 0) & (cu <= frame.length) & (cv >= 0) & (cv <= frame.height)
-    through = _raster(cu[inside], cv[inside], shape, cell)
+    through = cell_counts(cu[inside], cv[inside], shape, cell)
     eu, ev = rays.entry_u, rays.entry_v
     inside = (eu >= 0) & (eu <= frame.length) & (ev >= 0) & (ev <= frame.height)
-    entries = _raster(eu[inside], ev[inside], shape, cell)
+    entries = cell_counts(eu[inside], ev[inside], shape, cell)
     su, sv = rays.shadow_u, rays.shadow_v
     inside = (su >= 0) & (su <= frame.length) & (sv >= 0) & (sv <= frame.height)
-    shadows = _raster(su[inside], sv[inside], shape, cell)
+    shadows = cell_counts(su[inside], sv[inside], shape, cell)
     hidden = _close_sparse(shadows > 0, shadows, settings) & (through == 0) & (entries == 0)
     niche = _niche(near, frame, through, shape, settings)
     open_cells = ~solid & ~niche
