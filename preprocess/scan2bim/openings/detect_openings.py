@@ -262,7 +262,7 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
 
 def _sensors(points, rows, station, count, sensors, floor, settings):
     """Known sensor positions of ``count`` stations, with the unknown ones estimated from the points ``rows``
-    of ``points`` (``station`` is each point's station)."""
+    of ``points`` (``None``: all of them; ``station`` is each point's station)."""
     out = np.full((count, 3), np.nan)
     if sensors is not None:
         known = np.asarray(sensors, dtype=np.float64)[:count]
@@ -285,9 +285,7 @@ def _stations(points, low, high, station, sensors, floor, settings):
     """
     count = int(np.max(station)) + 1 if station is not None and len(station) else 1
     sample = ray_sample(points, station=station, settings=settings)
-    z = sample[0][:, 2]
-    rows = np.flatnonzero((z >= low) & (z <= high))
-    sensors = _sensors(sample[0], rows, sample[1], count, sensors, floor, settings)
+    sensors = _sensors(sample[0], _storey_rows(sample[0], low, high), sample[1], count, sensors, floor, settings)
     return sensors, sort_stations(points, station=station, sensors=sensors, settings=settings, sample=sample)
 
 
