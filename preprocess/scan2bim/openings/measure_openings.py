@@ -127,6 +127,12 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
     uc, vc = (hu0 + hu1) / 2.0, (hv0 + hv1) / 2.0
     # a recessed hole's inner points are its door leaf, not reveals
     through = hole.kind == THROUGH
+    # an edge no reveal or face shows is where the hole's cells rays passed through or nothing hid end (the
+    # opening reaches at least that far; a shadow may hide more of it); a hole reaching the floor stands on it
+    visible = hole.visible if settings.edges_from != "rays" else None      # a sparse scan's: around
+    coarse = dict(zip(("u0", "u1", "v0", "v1"), (float(x) for x in (around if visible is None else visible))))
+    if hv0 <= settings.door_max_sill:
+        coarse["v0"] = 0.0
 
     def measure(u0, u1, v0, v1):
         """Each edge's reveal and face measures (searched around the hole), in the rows and columns of the
@@ -161,12 +167,6 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
                 unseen.append(key)
         return got, unseen, faces, [key for key in edges if reveal[key] is not None]
 
-    # an edge no reveal or face shows is where the hole's cells rays passed through or nothing hid end (the
-    # opening reaches at least that far; a shadow may hide more of it); a hole reaching the floor stands on it
-    known = hole.visible if hole.visible is not None and settings.edges_from != "rays" else around
-    coarse = dict(zip(("u0", "u1", "v0", "v1"), (float(x) for x in known)))
-    if hv0 <= settings.door_max_sill:
-        coarse["v0"] = 0.0
     got, unseen, faces, revealed = measure(hu0, hu1, hv0, hv1)
     # the hole's coarse rows may reach below the sill or above the head (and its columns beyond the jambs):
     # a face there is the wall under the window, not beside it, so the edges are measured again in the rows
@@ -176,9 +176,8 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
     # a face stopping well short of the hole's cells that rays crossed or nothing hid, with a shadow between:
     # the jamb, or a shadow's edge (an open leaf's beside its hinge jamb) with the jamb hidden behind it
     shadowed = ()
-    if hole.visible is not None and settings.edges_from != "rays":
-        shadowed = tuple((key, float(edge)) for key, edge, sign in (("u0", hole.visible[0], 1.0),
-                                                                    ("u1", hole.visible[1], -1.0))
+    if visible is not None:
+        shadowed = tuple((key, float(edge)) for key, edge, sign in (("u0", visible[0], 1.0), ("u1", visible[1], -1.0))
                          if key not in unseen and key not in revealed
                          and (edge - got[key]) * sign >= settings.shadow_edge)
     if rays is not None and through:
