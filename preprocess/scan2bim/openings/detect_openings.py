@@ -77,6 +77,7 @@ class _Found:
     thickness: float
     centre: float
     unseen: tuple = ()
+    limits: tuple = ()      #: (edge, value): how far an unseen edge can reach (:attr:`.Measured.limits`)
 
 
 #: the names the hand-off gives the edges of an opening in its host's frame (u along the wall, v up)
@@ -89,6 +90,15 @@ def _unseen_edges(found):
     edges = ("u0", "u1", "v1") if found.kind == DOOR else ("u0", "u1", "v1", "v0")
     names = tuple(EDGE_NAMES[e] for e in edges if e in found.unseen)
     return names, round(1.0 - len(names) / len(edges), 3)
+
+
+def _reach(found):
+    """How far ``found``'s unseen edges can reach, for its warning ("" if not known)."""
+    where = {"u0": "its start up to %.2f m along", "u1": "its end up to %.2f m along", "v1": "its head up to "
+             "%.2f m high", "v0": "its sill down to %.2f m high"}
+    edges = ("u0", "u1", "v1") if found.kind == DOOR else tuple(where)     # a door's foot is the floor
+    parts = [where[k] % value for k, value in found.limits if k in found.unseen and k in edges]
+    return ": %s, where the wall's faces resume" % ", ".join(parts) if parts else ""
 
 
 def _blocked(frame, walls, others, settings):
@@ -240,7 +250,7 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
         if state == "open" and swing is None and m.shadowed:
             m, swing = _leaf_jamb(near, frame, m, settings)
         found.append(_Found(frame, kind, state, m.u0, m.u1, m.v0, m.v1, hole.rays, swing, m.thickness, m.centre,
-                            m.unseen))
+                            m.unseen, m.limits))
     sensor_u = _sensor_u(near, frame, seen_by, sensors)
     for hidden in find_hidden_doors(near, frame, sensor_u=sensor_u, settings=settings, faces=faces):
         over = [f for f in found if f.u0 < hidden.u1 and f.u1 > hidden.u0]
@@ -377,8 +387,8 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
             unseen, confidence = _unseen_edges(f)
             if unseen:
                 log.warning("wall %s: no station saw the %s edge of the %s at %.2f-%.2f m along it; its size "
-                            "is where the rays through it stopped (it may be larger there): check it on site",
-                            frame.wall_id, " and ".join(unseen), f.kind, f.u0, f.u1)
+                            "is where the rays through it stopped (it may be larger there%s): check it on site",
+                            frame.wall_id, " and ".join(unseen), f.kind, f.u0, f.u1, _reach(f))
             if f.kind == DOOR:
                 doors.append(Opening("D%d" % door_no, DOOR, frame.wall_id, storey.name, position, f.u1 - f.u0,
                                      f.v1, 0.0, confidence=confidence, state=f.state, swing=f.swing,

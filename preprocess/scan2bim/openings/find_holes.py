@@ -60,6 +60,9 @@ class Hole:
     #: (u0, u1, v0, v1) of its cells rays passed through or nothing hid (not those it took in from a shadow to
     #: join rays nearby): how far it is known to reach where no face shows its edge
     visible: tuple = None
+    #: (u0, u1, v0, v1) where the wall's faces resume beyond ``visible`` (median over its middle rows and
+    #: columns): how far it could reach where no face shows its edge
+    bound: tuple = None
 
     def search(self):
         """The rectangle inside which the opening's edges are looked for: the seed, or the hole."""
@@ -235,6 +238,26 @@ def _free_above(open_cells, sl):
     return sl[1].stop + float(np.median(run))
 
 
+def _run(strip):
+    """The median over ``strip``'s rows of how many ``True`` cells each begins with."""
+    if strip.shape[0] == 0 or strip.shape[1] == 0:
+        return 0
+    return float(np.median(np.cumprod(strip, axis=1).sum(axis=1)))
+
+
+def _bound(free, visible, cell):
+    """Where the faces resume beyond the cells ``visible`` (u0, u1, v0, v1 in m): the cells ``free`` (by u, v:
+    no face there) run on from its edges, along the wall in its middle rows and up and down in its middle
+    columns (the median over them, as the edge rows are the likeliest hidden); in m."""
+    i0, i1, j0, j1 = (int(round(x / cell)) for x in visible)
+    j1 = min(j1, free.shape[1])
+    qi, qj = (i1 - i0) // 4, (j1 - j0) // 4
+    rows = free[:, j0 + qj:j1 - qj]             # (u, v) in the middle rows
+    cols = free[i0 + qi:i1 - qi, :]             # (u, v) in the middle columns
+    return ((i0 - _run(rows[:i0][::-1].T)) * cell, (i1 + _run(rows[i1:].T)) * cell,
+            (j0 - _run(cols[:, :j0][:, ::-1])) * cell, (j1 + _run(cols[:, j1:])) * cell)
+
+
 def find_holes(near, rays, frame, *, settings, faces=None):
     """The candidate openings of one wall: a tuple of :class:`Hole`, ordered along the wall.
 
@@ -300,5 +323,6 @@ def find_holes(near, rays, frame, *, settings, faces=None):
             i, j = np.nonzero(here & (hit | ~hidden[sl]))
             visible = ((sl[0].start + i.min()) * cell, (sl[0].start + i.max() + 1) * cell,
                        (sl[1].start + j.min()) * cell, max(v1, (sl[1].start + j.max() + 1) * cell))
-            holes.append(Hole(THROUGH, u0, u1, v0, v1, n_rays, share, seed, n_entries, visible))
+            holes.append(Hole(THROUGH, u0, u1, v0, v1, n_rays, share, seed, n_entries, visible,
+                              _bound(open_cells, visible, cell)))
     return tuple(sorted(holes, key=lambda h: h.u0))

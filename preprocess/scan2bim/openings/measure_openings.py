@@ -54,6 +54,9 @@ class Measured:
     #: ``(edge, u)`` of the jambs where a face stopped at least ``shadow_edge`` short of the cells rays crossed
     #: or nothing hid (``u``), a shadow between: a window's jamb, or an open door leaf's shadow
     shadowed: tuple = ()
+    #: ``(edge, value)`` of the unseen edges: where the wall's faces resume beyond them (the most the opening
+    #: can reach there), where known
+    limits: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -183,8 +186,10 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
     if rays is not None and through:
         got = _cover_rays(got, rays, around, settings)
     thickness, centre = _reveal_thickness(near, got, settings) if faces else (float("nan"), float("nan"))
+    bound = dict(zip(("u0", "u1", "v0", "v1"), hole.bound)) if visible is not None and hole.bound else {}
+    limits = tuple((key, float(bound[key])) for key in unseen if key in bound)
     return Measured(got["u0"], got["u1"], max(0.0, got["v0"]), min(frame.height, got["v1"]), faces,
-                    thickness, centre, tuple(unseen), shadowed)
+                    thickness, centre, tuple(unseen), shadowed, limits)
 
 
 def _cover_rays(edges, rays, box, settings):

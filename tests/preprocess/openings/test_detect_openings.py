@@ -274,3 +274,16 @@ def test_a_doorway_whose_foot_no_ray_reached_stands_on_the_floor_unless_wall_sho
     assert _on_the_floor((u[under], v[under]), found, frame, SETTINGS) == found
     window = Measured(2.0, 2.9, 0.9, 2.1, 2, float("nan"), float("nan"))    # a window's sill stays
     assert _on_the_floor((u[beside], v[beside]), window, frame, SETTINGS) == window
+
+
+def test_the_warning_for_a_jamb_no_station_saw_says_how_far_the_window_can_reach(caplog):
+    import logging
+    import re
+    with caplog.at_level(logging.WARNING, logger="scan2bim.openings.detect_openings"):
+        (hidden,), _ = _window_beside_a_wardrobe(9)
+    (message,) = [r.getMessage() for r in caplog.records if "no station saw" in r.getMessage()]
+    reach = float(re.search(r"its end up to ([0-9.]+) m along", message).group(1))
+    # the face resumes where the wardrobe's shadow ends; the true jamb (2.4 m) lies between the two
+    scale = (SENSOR[1] - HALF) / (SENSOR[1] - 0.5)
+    assert reach == pytest.approx(SENSOR[0] + (3.4 - SENSOR[0]) * scale, abs=0.05)
+    assert hidden.position[0] + hidden.width / 2.0 <= 2.4 + 0.03 < reach
