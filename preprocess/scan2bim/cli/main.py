@@ -9,7 +9,14 @@ import argparse
 import importlib
 import importlib.util
 import logging
+import os
 import sys
+
+# Before numpy is imported (it reads this once): no transparent huge pages for its large arrays. On Linux
+# with THP "madvise" and defrag "madvise", each new huge page is compacted for synchronously, and a run on the
+# large preset spent 6-7 s of its 20-22 s in the kernel doing so (1.3 s without them; 13-14 s in all). A
+# user's own NUMPY_MADVISE_HUGEPAGE wins.
+os.environ.setdefault("NUMPY_MADVISE_HUGEPAGE", "0")
 
 from .. import __version__
 from ..errors import Scan2BIMError
