@@ -48,7 +48,8 @@ class WallRays:
     shadow_v: np.ndarray
     entry_u: np.ndarray = field(default_factory=lambda: np.zeros(0))  #: where rays to points inside the wall's
     entry_v: np.ndarray = field(default_factory=lambda: np.zeros(0))  #: thickness crossed its near face
-    #: per station that sent rays into an opening of the wall: (u, v) where each of its rays toward the wall met
+    #: per station that sent rays into an opening of the wall, unpacking as (u, v) (when first asked for:
+    #: :class:`_View`): where each of its rays toward the wall met
     #: the wall's plane, whatever it hit (the face, a point beyond, in front or on another wall); cells without
     #: any are where its rays went out and returned nothing (the sky through a window): seen, not hidden
     views: tuple = ()
@@ -264,6 +265,7 @@ def _one_station(sensor, ids, rel, az, frames, on_wall, settings, extend):
         n_s = float(s_rel @ f.normal)
         if abs(n_s) > f.half:
             sign = math.copysign(1.0, n_s)
+            depth_s = abs(n_s)
             u_s = float(s_rel @ f.direction)
             a = f.start - f.direction * extend - sensor[:2]
             b = f.start + f.direction * (f.length + extend) - sensor[:2]
@@ -276,19 +278,21 @@ def _one_station(sensor, ids, rel, az, frames, on_wall, settings, extend):
                     continue
                 r = rel[i0:i1]
                 dn = r[:, :2] @ f.normal
-                depth = (n_s + dn) * sign            # > half in front of the near face, < -half beyond the far one
-                beyond = depth < -(f.half + settings.beyond_margin)
+                # the point's depth (n_s + dn) * sign is > half in front of the near face, < -half beyond the
+                # far one; the tests below are on toward = dn * sign, with the sensor's depth moved over
+                toward = dn if sign > 0 else -dn
+                beyond = toward < -(f.half + settings.beyond_margin) - depth_s
                 # a point deep inside the thickness (a jamb, a sill, the floor in a doorway) was reached
                 # through the near face: its ray entered the opening there
                 # (beyond the far face by a margin of 0 or more is not inside the thickness)
-                entered = (depth < f.half - settings.entry_depth) & (depth > -f.half)
+                entered = (toward < f.half - settings.entry_depth - depth_s) & (toward > -f.half - depth_s)
                 if settings.beyond_margin < 0:
                     entered &= ~beyond
-                # any point between the sensor and the wall hides the wall behind it, however far from it
-                front = ((depth > f.half + settings.shadow_gap) & (depth < f.half + settings.shadow_reach)
-                         & (dn * sign < 0))
+                # any point between the sensor and the wall (toward it) hides the wall behind it, however far
+                front = ((toward > f.half + settings.shadow_gap - depth_s)
+                         & (toward < min(f.half + settings.shadow_reach - depth_s, 0.0)))
                 pick = beyond | front | entered
-                chunks.append((r, dn))
+                chunks.append(r)
                 into += int(np.count_nonzero(beyond)) + int(np.count_nonzero(entered))     # disjoint
                 if not pick.any():
                     continue
@@ -306,18 +310,33 @@ def _one_station(sensor, ids, rel, az, frames, on_wall, settings, extend):
                                           keep & entered)):
                     parts[i].append((u if i % 2 == 0 else v)[mask])
             if into >= settings.min_through_rays:        # this station looked into an opening of the wall
-                seen = [_view(r, dn, n_s, u_s, sensor[2], f, extend) for r, dn in chunks]
-                view = tuple(np.concatenate(x) for x in zip(*seen))
+                view = _View(tuple(chunks), n_s, u_s, float(sensor[2]), f, extend)
         out.append(tuple(np.concatenate(x) if x else np.zeros(0) for x in parts) + (view,))
     return out
 
 
-def _view(rel, dn, n_s, u_s, z_s, frame, extend):
-    """Where the rays ``rel`` (from a sensor at ``n_s``, ``u_s``, height ``z_s``) toward ``frame``'s wall met
-    its plane: ``(u, v)`` within the wall (and ``extend`` beyond its ends)."""
-    toward = dn * math.copysign(1.0, n_s) < 0
-    r, t = rel[toward], -n_s / dn[toward]
-    u = u_s + t * (r[:, :2] @ frame.direction)
-    v = z_s + t * r[:, 2] - frame.floor
-    keep = (u >= -extend) & (u <= frame.length + extend) & (v >= 0.0) & (v <= frame.height)
-    return u[keep], v[keep]
+@dataclass(frozen=True)
+class _View:
+    """One station's rays toward a wall (``chunks``: its offsets from the sensor, views of the sorted arrays,
+    not copies), from a sensor at ``n_s``, ``u_s`` and height ``z_s`` in ``frame``'s wall frame. It unpacks
+    as ``(u, v)``: where they met the wall's plane, within the wall (and ``extend`` beyond its ends),
+    computed when first asked for (most walls never ask: only those where a hole may grow into a shadow)."""
+
+    chunks: tuple
+    n_s: float
+    u_s: float
+    z_s: float
+    frame: object
+    extend: float
+
+    def __iter__(self):
+        f, parts = self.frame, []
+        for rel in self.chunks:
+            dn = rel[:, :2] @ f.normal
+            toward = dn * math.copysign(1.0, self.n_s) < 0
+            r, t = rel[toward], -self.n_s / dn[toward]
+            u = self.u_s + t * (r[:, :2] @ f.direction)
+            v = self.z_s + t * r[:, 2] - f.floor
+            keep = (u >= -self.extend) & (u <= f.length + self.extend) & (v >= 0.0) & (v <= f.height)
+            parts.append((u[keep], v[keep]))
+        return iter(tuple(np.concatenate(x) for x in zip(*parts)))
