@@ -84,7 +84,8 @@ def _leaves(near, frame, depth, settings, ahead=None, tall=None):
     found = []
     # the groups' points, group by group in their own order: one sort, not a mask per group
     sizes = np.bincount(labels)
-    by_label = np.argsort(labels, kind="stable")
+    # labels in their smallest type: a stable sort of small integers is a radix sort
+    by_label = np.argsort(labels.astype(np.min_scalar_type(len(sizes))), kind="stable")
     starts = np.r_[0, np.cumsum(sizes)]
     for k in np.flatnonzero(sizes[1:] >= settings.min_leaf_points) + 1:
         members = by_label[starts[k]:starts[k + 1]]

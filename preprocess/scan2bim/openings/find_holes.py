@@ -71,16 +71,25 @@ class Hole:
 
 def face_masks(near, frame, *, settings):
     """Boolean masks of ``near``'s points on the left face, on the right face, and inside the thickness."""
+    return _on_faces(near, frame, settings) + (_inside(near, frame, settings),)
+
+
+def _on_faces(near, frame, settings):
+    """Boolean masks of ``near``'s points on the left face and on the right face."""
     depth_left = near.n - frame.half
     depth_right = -near.n - frame.half
     on = lambda d: (d >= -settings.face_inside) & (d <= settings.face_outside)  # noqa: E731
-    inner = np.abs(near.n) < frame.half - settings.reveal_margin
-    return on(depth_left), on(depth_right), inner
+    return on(depth_left), on(depth_right)
+
+
+def _inside(near, frame, settings):
+    """Whether each of ``near``'s points lies inside the wall's thickness, ``reveal_margin`` behind both faces."""
+    return np.abs(near.n) < frame.half - settings.reveal_margin
 
 
 def face_points(near, frame, *, settings):
     """``(u, v)`` of ``near``'s points on either face (:func:`face_masks`), to share among a wall's searches."""
-    left, right, _ = face_masks(near, frame, settings=settings)
+    left, right = _on_faces(near, frame, settings)
     faces = left | right
     return near.u[faces], near.v[faces]
 
@@ -178,8 +187,7 @@ def _niche(near, frame, through, shape, settings):
     size = int(math.ceil((settings.min_niche / settings.cell - 1.0) / 2.0))      # 2 size + 1 cells: min_niche
     if size <= 0:
         return np.zeros(shape, dtype=bool)
-    _, _, inner = face_masks(near, frame, settings=settings)
-    inner &= near.v > settings.door_max_sill
+    inner = _inside(near, frame, settings) & (near.v > settings.door_max_sill)
     n = near.n[inner]
     k = _cell_keys(near.u[inner], near.v[inner], shape, settings.cell)
     low, high = np.full(shape[0] * shape[1], np.inf), np.full(shape[0] * shape[1], -np.inf)
