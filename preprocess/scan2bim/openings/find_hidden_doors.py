@@ -73,13 +73,18 @@ def _leaves(near, frame, depth, settings, ahead=None, tall=None):
     rows = np.flatnonzero(out & tall)
     if len(rows) < settings.min_leaf_points:
         return []
-    plan = np.column_stack([near.u[rows], depth[rows]])
-    # group the points in plan: connected cells of leaf_eps holding at least leaf_cell_points each
-    ij = np.floor((plan - plan.min(axis=0)) / settings.leaf_eps).astype(np.int64)
-    size = tuple(int(x) for x in ij.max(axis=0) + 1)
-    counts = np.bincount(ij[:, 0] * size[1] + ij[:, 1], minlength=size[0] * size[1]).reshape(size)
+    along, ahead_of = near.u[rows], depth[rows]
+    plan = np.column_stack([along, ahead_of])
+    # group the points in plan: connected cells of leaf_eps holding at least leaf_cell_points each (column by
+    # column; the offsets from the least are not negative: truncation is the floor, the largest the last cell)
+    ij, size = [], []
+    for x in (along, ahead_of):
+        low = x.min()
+        ij.append(((x - low) / settings.leaf_eps).astype(np.int64))
+        size.append(int((x.max() - low) / settings.leaf_eps) + 1)
+    counts = np.bincount(ij[0] * size[1] + ij[1], minlength=size[0] * size[1]).reshape(size)
     grid, _ = ndimage.label(counts >= settings.leaf_cell_points, structure=np.ones((3, 3), bool))
-    labels = grid[ij[:, 0], ij[:, 1]]
+    labels = grid[ij[0], ij[1]]
     columns = None                  # the leaves' columns are looked for among the points in front only
     found = []
     # the groups' points, group by group in their own order: one sort, not a mask per group
@@ -89,7 +94,10 @@ def _leaves(near, frame, depth, settings, ahead=None, tall=None):
     starts = np.r_[0, np.cumsum(sizes)]
     for k in np.flatnonzero(sizes[1:] >= settings.min_leaf_points) + 1:
         members = by_label[starts[k]:starts[k + 1]]
+        if ahead_of[members].min() > 2.0 * settings.leaf_gap:
+            continue                                             # not hinged at the face
         p = plan[members]
+        near_end = p[np.argmin(p[:, 1])]
         centre = p.mean(axis=0)
         w, vec = np.linalg.eigh(np.cov((p - centre).T))
         axis = vec[:, 1] if vec[1, 1] >= 0 else -vec[:, 1]       # pointing away from the wall
@@ -97,9 +105,6 @@ def _leaves(near, frame, depth, settings, ahead=None, tall=None):
             continue
         if math.sqrt(max(w[0], 0.0)) > settings.leaf_spread:
             continue
-        near_end = p[np.argmin(p[:, 1])]
-        if near_end[1] > 2.0 * settings.leaf_gap:
-            continue                                             # not hinged at the face
         hinge = float(centre[0] - axis[0] * centre[1] / axis[1])
         length = float((p[:, 1].max()) / axis[1])
         # the leaf stands from the floor to below the head, with nothing above it
