@@ -1,0 +1,28 @@
+"""The ``scan2bim`` entry point's process-wide choices."""
+import os
+import subprocess
+import sys
+
+import pytest
+
+# numpy advises huge pages only on Linux: elsewhere there is nothing to turn off
+pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"), reason="madvise huge pages are Linux's")
+
+PROBE = ("import scan2bim.cli.main, numpy; "
+         "print(os.environ['NUMPY_MADVISE_HUGEPAGE'], int(numpy._core.multiarray._get_madvise_hugepage()))")
+
+
+def _probe(env):
+    out = subprocess.run([sys.executable, "-c", "import os; " + PROBE], env=env, capture_output=True, text=True,
+                         check=True)
+    return out.stdout.split()
+
+
+def test_the_command_line_turns_numpys_huge_pages_off_before_numpy_loads():
+    env = {k: v for k, v in os.environ.items() if k != "NUMPY_MADVISE_HUGEPAGE"}
+    assert _probe(env) == ["0", "0"]
+
+
+def test_a_users_own_huge_page_choice_is_kept():
+    env = dict(os.environ, NUMPY_MADVISE_HUGEPAGE="1")
+    assert _probe(env) == ["1", "1"]
