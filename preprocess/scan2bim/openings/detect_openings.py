@@ -38,8 +38,9 @@ from .classify_holes import classify_hole
 from .door_swing import door_swing
 from .find_closed_doors import find_closed_doors
 from .find_hidden_doors import find_hidden_doors
-from .fit_faces import fit_faces
 from .find_holes import THROUGH, face_points, find_holes
+from .fit_faces import fit_faces
+from .in_threads import largest_first
 from .measure_openings import Measured, Reveal, measure_opening
 from .project_to_wall import PlanIndex, WallPoints, project_cells, wall_frame
 from .trace_rays import estimate_sensors, ray_sample, sort_stations, trace_rays
@@ -320,16 +321,6 @@ def _storey_rows(points, low, high, *, slabs=(), band=0.0):
     return None if len(rows) == len(points) else rows
 
 
-def _each(pool, work, items, sizes):
-    """``[work(item) for item in items]``, in ``pool``'s threads if given, the largest items first (the
-    last thread to finish has a small one left)."""
-    if pool is None:
-        return [work(item) for item in items]
-    order = sorted(range(len(items)), key=lambda k: -sizes[k])
-    done = dict(zip(order, pool.map(work, [items[k] for k in order])))
-    return [done[k] for k in range(len(items))]
-
-
 def detect_openings(points, walls, storey, *, station=None, sensors=None, settings, first_ids=(1, 1)):
     """The windows and doors of ``storey`` in ``walls``: an :class:`Openings`.
 
@@ -377,7 +368,7 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
         sensors, stations = known.result() if known is not None else ahead()
         crossings = trace_rays(points, fitted, station=station, sensors=sensors, settings=settings,
                                extend=settings.max_fragment_gap, pool=pool, stations=stations)
-        found = _each(pool, lambda w: _wall_openings(*w, mine, station, sensors, settings),
+        found = largest_first(pool, lambda w: _wall_openings(*w, mine, station, sensors, settings),
                       list(zip(nears, fitted, crossings)), [len(n.u) for n in nears])
     windows, doors, reveals = [], [], []
     window_no, door_no = first_ids

@@ -34,6 +34,8 @@ from dataclasses import dataclass, field
 import numpy as np
 import shapely
 
+from .in_threads import largest_first
+
 log = logging.getLogger(__name__)
 
 
@@ -239,12 +241,7 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0, pool=N
     # station by station (in threads when a pool is given, the largest first), joined in station order:
     # the same either way
     one = lambda job: _one_station(*job, frames, on_wall, settings, extend)  # noqa: E731
-    if pool is None:
-        per_station = [one(job) for job in jobs]
-    else:
-        order = sorted(range(len(jobs)), key=lambda k: -len(jobs[k][1]))
-        done = dict(zip(order, pool.map(one, [jobs[k] for k in order])))
-        per_station = [done[k] for k in range(len(jobs))]
+    per_station = largest_first(pool, one, jobs, [len(job[1]) for job in jobs])
     out = []
     for k in range(len(frames)):
         parts = [p[k] for p in per_station]
