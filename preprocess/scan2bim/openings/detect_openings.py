@@ -85,20 +85,27 @@ class _Found:
 EDGE_NAMES = {"u0": "start", "u1": "end", "v1": "head", "v0": "sill"}
 
 
+def _edges(found):
+    """The edges ``found`` has: a door's foot is the floor, not an edge."""
+    return ("u0", "u1", "v1") if found.kind == DOOR else ("u0", "u1", "v1", "v0")
+
+
 def _unseen_edges(found):
-    """The hand-off's ``unseen_edges`` of ``found`` and its confidence: the share of its edges seen (a door's
-    foot is the floor, not an edge)."""
-    edges = ("u0", "u1", "v1") if found.kind == DOOR else ("u0", "u1", "v1", "v0")
+    """The hand-off's ``unseen_edges`` of ``found`` and its confidence: the share of its edges seen."""
+    edges = _edges(found)
     names = tuple(EDGE_NAMES[e] for e in edges if e in found.unseen)
     return names, round(1.0 - len(names) / len(edges), 3)
 
 
+#: how far an unseen edge can reach, as the warning says it
+REACH = {"u0": "its start up to %.2f m along", "u1": "its end up to %.2f m along",
+         "v1": "its head up to %.2f m high", "v0": "its sill down to %.2f m high"}
+
+
 def _reach(found):
-    """How far ``found``'s unseen edges can reach, for its warning ("" if not known)."""
-    where = {"u0": "its start up to %.2f m along", "u1": "its end up to %.2f m along", "v1": "its head up to "
-             "%.2f m high", "v0": "its sill down to %.2f m high"}
-    edges = ("u0", "u1", "v1") if found.kind == DOOR else tuple(where)     # a door's foot is the floor
-    parts = [where[k] % value for k, value in found.limits if k in found.unseen and k in edges]
+    """How far ``found``'s unseen edges can reach (its ``limits``, all of unseen edges), for its warning
+    ("" if not known)."""
+    parts = [REACH[k] % value for k, value in found.limits if k in _edges(found)]
     return ": %s, where the wall's faces resume" % ", ".join(parts) if parts else ""
 
 
