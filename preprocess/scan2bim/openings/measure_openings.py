@@ -137,6 +137,10 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
     if hv0 <= settings.door_max_sill:
         coarse["v0"] = 0.0
 
+    # each face's points and the reveals', taken once for both measures below
+    on_faces = [(near.u[mask], near.v[mask]) for mask in (left, right)]
+    in_wall = near.u[inner & through], near.v[inner & through]
+
     def measure(u0, u1, v0, v1):
         """Each edge's reveal and face measures (searched around the hole), in the rows and columns of the
         rectangle u0-u1 x v0-v1: the jambs beside it, the sill below and the lintel above it."""
@@ -145,8 +149,7 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
 
         edges = {"u0": [], "u1": [], "v0": [], "v1": []}
         faces = 0
-        for mask in (left, right):
-            u, v = near.u[mask], near.v[mask]
+        for u, v in on_faces:
             rows, cols = band(u, v)
             found = {"u0": _edge(u[rows], v[rows], hu0 - s, uc, True, settings),
                      "u1": _edge(u[rows], v[rows], uc, hu1 + s, False, settings),
@@ -157,7 +160,7 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
             for key, value in found.items():
                 if value is not None:
                     edges[key].append(value)
-        u, v = near.u[inner & through], near.v[inner & through]
+        u, v = in_wall
         rows, cols = band(u, v)
         reveal = {"u0": _reveal(u[rows & (u >= hu0 - s) & (u <= uc)], settings),
                   "u1": _reveal(u[rows & (u >= uc) & (u <= hu1 + s)], settings),
