@@ -10,8 +10,7 @@ stage (:func:`~scan2bim.walls.adapt_settings.point_spacing`), and passes it here
 """
 from dataclasses import replace
 
-import numpy as np
-
+from ..walls.adapt_settings import spacing_factor
 from .settings import OpeningSettings
 
 
@@ -59,9 +58,9 @@ def adapt_opening_settings(settings, spacing):
     True
     """
     s = settings
-    if not s.adapt_to_spacing or not np.isfinite(spacing) or spacing <= s.reference_spacing:
+    f = spacing_factor(s, spacing)
+    if f is None:
         return s
-    f = min(spacing / s.reference_spacing, s.max_adapt_scale)
 
     def area(count):
         return max(s.min_adapt_count, int(round(count / (f * f))))

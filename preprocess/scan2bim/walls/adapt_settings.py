@@ -32,6 +32,21 @@ def point_spacing(points, *, sample=20000, seed=0):
     return float(np.median(d[:, 1]))
 
 
+def spacing_factor(settings, spacing):
+    """How much sparser than ``settings.reference_spacing`` a scan whose points lie ``spacing`` apart is (at
+    most ``max_adapt_scale``), or ``None`` when its settings stay as they are: adapting is off, the spacing is
+    unknown, or the scan is dense enough. ``settings`` is any stage's with those three fields (the walls',
+    the openings').
+
+    >>> [spacing_factor(WallSettings(), d) for d in (0.03, 0.5, 0.01, float("nan"))]
+    [2.0, 4.0, None, None]
+    """
+    s = settings
+    if not s.adapt_to_spacing or not np.isfinite(spacing) or spacing <= s.reference_spacing:
+        return None
+    return min(spacing / s.reference_spacing, s.max_adapt_scale)
+
+
 def adapt_settings(settings, spacing):
     """``settings`` scaled for a scan whose points lie ``spacing`` apart (unchanged when dense enough).
 
@@ -55,9 +70,9 @@ def adapt_settings(settings, spacing):
     True
     """
     s = settings
-    if not s.adapt_to_spacing or not np.isfinite(spacing) or spacing <= s.reference_spacing:
+    f = spacing_factor(s, spacing)
+    if f is None:
         return s
-    f = min(spacing / s.reference_spacing, s.max_adapt_scale)
     return replace(
         s, voxel_size=s.voxel_size * f, normal_radius=s.normal_radius * f, face_band=s.face_band * f,
         max_face_gap=s.max_face_gap * f, top_band=s.top_band * f, top_search=s.top_search * f * f,
