@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import open3d as o3d
+import shapely
 from shapely.geometry import Point, Polygon
 
 log = logging.getLogger(__name__)
@@ -20,8 +21,10 @@ log = logging.getLogger(__name__)
 #: Least distance (m) of a station from walls and from obstacles.
 WALL_CLEARANCE = 0.6
 OBSTACLE_CLEARANCE = 0.3
-#: Candidate positions drawn per station; the one farthest from the others wins.
+#: Free candidate positions drawn per station; the one farthest from the others wins.
 _CANDIDATES = 30
+#: Most draws per station: a room with little free floor gives fewer candidates.
+_MAX_DRAWS = 3000
 #: Typical range (m) over which a registration error's turn is scaled to its size.
 _LEVER = 5.0
 
@@ -46,28 +49,77 @@ class ScanPoints:
     stations: tuple
 
 
+class _Floor:
+    """Where a room's stations may stand: ``inner`` (clear of the walls) outside ``blocked``.
+
+    Candidates are drawn in the bounding box of the room's own axes (those of its longest
+    edge): a thin room at an angle, such as a corridor in a turned building, fills little of
+    its bounding box in plan axes, and too few draws would land in it.
+    """
+
+    def __init__(self, room, inner, blocked):
+        self.room, self.inner, self.blocked = room, inner, blocked
+        ring = np.asarray(room.outline, dtype=np.float64)
+        edges = np.diff(np.vstack([ring, ring[:1]]), axis=0)
+        ux, uy = edges[int(np.argmax(np.hypot(*edges.T)))]
+        self.axes = np.array([[ux, uy], [-uy, ux]]) / math.hypot(ux, uy)
+        #: The room's extent along its own axes, in metres.
+        self.length = float(np.ptp(ring @ self.axes.T, axis=0).max())
+        own = shapely.get_coordinates(inner) @ self.axes.T
+        self.box = (own.min(axis=0), own.max(axis=0)) if len(own) else None
+
+    def draw(self, rng):
+        """One candidate: a free :class:`Point`, or ``None`` where it fell on a wall band or an obstacle."""
+        if self.box is None:
+            return None
+        p = Point(rng.uniform(*self.box) @ self.axes)
+        if not self.inner.contains(p) or any(b.contains(p) for b in self.blocked):
+            return None
+        return p
+
+    def fallback(self):
+        """Where a station stands when no draw was free: the free floor's representative point."""
+        free = self.inner.difference(shapely.union_all(self.blocked)) if self.blocked else self.inner
+        if not free.is_empty:
+            return free.representative_point()
+        log.warning("room %s has no free floor %.1f m from its walls and %.1f m from furniture and door swings: "
+                    "its station stands in an obstacle", self.room.id, WALL_CLEARANCE, OBSTACLE_CLEARANCE)
+        return (self.inner if not self.inner.is_empty else Polygon(self.room.outline)).representative_point()
+
+
 def place_stations(plan, obstacles, *, rng, settings):
-    """The stations of ``plan``: about one per ``station_area`` m² of each room, at least one."""
+    """The stations of ``plan``: about one per ``station_area`` m² of each room, at least one.
+
+    A long room, such as a corridor, gets at least one per ``station_spacing`` of its length,
+    whatever its area: one station cannot see the far end of a corridor past open door leaves.
+    Each station draws positions in the room (see :class:`_Floor`) until ``_CANDIDATES`` are
+    free (clear of the walls and of furniture and door swings), or ``_MAX_DRAWS`` were drawn;
+    the free one farthest from the room's other stations wins. Where none is free, the station
+    takes the free floor's representative point.
+    """
     out = []
     for level in plan.levels:
         blocked = [Polygon(f).buffer(OBSTACLE_CLEARANCE) for f in obstacles[level.index]]
         for room in level.rooms:
             room_poly = Polygon(room.outline)
-            inner = room_poly.buffer(-WALL_CLEARANCE)
-            count = max(1, int(round(room_poly.area / settings.station_area)))
-            x0, y0, x1, y1 = inner.bounds
+            floor = _Floor(room, room_poly.buffer(-WALL_CLEARANCE), blocked)
+            count = max(1, int(round(room_poly.area / settings.station_area)),
+                        int(math.ceil(floor.length / settings.station_spacing)))
             mine = []
             for _ in range(count):
-                best, best_d = None, -1.0
-                for _try in range(_CANDIDATES):
-                    p = Point(rng.uniform(x0, x1), rng.uniform(y0, y1))
-                    if not inner.contains(p) or any(b.contains(p) for b in blocked):
+                best, best_d, free = None, -1.0, 0
+                for _try in range(_MAX_DRAWS):
+                    p = floor.draw(rng)
+                    if p is None:
                         continue
                     d = min([p.distance(q) for q in mine], default=1e9)
                     if d > best_d:
                         best, best_d = p, d
+                    free += 1
+                    if free == _CANDIDATES:
+                        break
                 if best is None:
-                    best = inner.representative_point() if not inner.is_empty else room_poly.representative_point()
+                    best = floor.fallback()
                 mine.append(best)
                 z = level.elevation + float(rng.uniform(settings.station_height_min, settings.station_height_max))
                 out.append(Station((best.x, best.y, z), float(rng.uniform(0.0, 2.0 * math.pi)), level.index, room.id))

@@ -27,7 +27,10 @@ class SimulateSettings:
     station_height_min: float = setting(1.2, "Lowest scanner height above the floor, in metres.", low=0.3, high=3.0)
     station_height_max: float = setting(1.8, "Highest scanner height above the floor, in metres.", low=0.3, high=3.0)
     station_area: float = setting(
-        30.0, "Floor area (m²) one station covers; bigger rooms and corridors get more stations.", low=5.0, high=500.0)
+        30.0, "Floor area (m²) one station covers; bigger rooms get more stations.", low=5.0, high=500.0)
+    station_spacing: float = setting(
+        10.0, "Length (m) of a room one station covers; longer rooms and corridors get one more station for each "
+        "such length, as a surveyor would place them.", low=2.0, high=100.0)
     junction_clearance: float = setting(
         0.2, "Free wall length (m) between an opening and the face of a wall meeting its host.", low=0.0, high=2.0)
     opening_gap: float = setting(0.3, "Least wall length (m) between two openings in one wall.", low=0.05, high=3.0)
