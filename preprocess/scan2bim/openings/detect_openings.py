@@ -278,14 +278,20 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
     return sorted(kept, key=lambda f: f.u0)
 
 
-def _sensors(points, rows, station, count, sensors, floor, settings):
+def _sensors(points, rows, station, count, sensors, floor, settings, here=None):
     """Known sensor positions of ``count`` stations, with the unknown ones estimated from the points ``rows``
-    of ``points`` (``None``: all of them; ``station`` is each point's station)."""
+    of ``points`` (``None``: all of them; ``station`` is each point's station). Only the stations ``here``
+    (``None``: all) are estimated; the others stay NaN."""
     out = np.full((count, 3), np.nan)
     if sensors is not None:
         known = np.asarray(sensors, dtype=np.float64)[:count]
         out[:len(known)] = known
     unknown = ~np.isfinite(out).all(axis=1)
+    if here is not None:
+        away = unknown & ~np.resize(np.asarray(here, dtype=bool), count)
+        if away.any():
+            log.info("%d station(s) stand on another storey: their sensors are not estimated here", away.sum())
+        unknown &= ~away
     if unknown.any():
         estimated = estimate_sensors(points, station, floor=floor, settings=settings, rows=rows)
         fill = np.flatnonzero(unknown[:len(estimated)])
@@ -294,16 +300,17 @@ def _sensors(points, rows, station, count, sensors, floor, settings):
     return out
 
 
-def _stations(points, low, high, station, sensors, floor, settings):
+def _stations(points, low, high, station, sensors, floor, settings, here=None):
     """The sensors and the stations' points sorted around them (:func:`.sort_stations`).
 
-    Unknown sensors are estimated (:func:`_sensors`) from the points that are traced, those from height
-    ``low`` to ``high``: all the storey's points when there are at most ``ray_points``, an even sample of them
-    otherwise (the density peak above a sensor shows in a sample as well).
+    Unknown sensors of the stations ``here`` are estimated (:func:`_sensors`) from the points that are traced,
+    those from height ``low`` to ``high``: all the storey's points when there are at most ``ray_points``, an
+    even sample of them otherwise (the density peak above a sensor shows in a sample as well).
     """
     count = int(np.max(station)) + 1 if station is not None and len(station) else 1
     sample = ray_sample(points, station=station, settings=settings)
-    sensors = _sensors(sample[0], _storey_rows(sample[0], low, high), sample[1], count, sensors, floor, settings)
+    sensors = _sensors(sample[0], _storey_rows(sample[0], low, high), sample[1], count, sensors, floor, settings,
+                       here)
     return sensors, sort_stations(points, station=station, sensors=sensors, settings=settings, sample=sample)
 
 
@@ -328,7 +335,7 @@ def _storey_rows(points, low, high, *, slabs=(), band=0.0):
     return None if len(rows) == len(points) else rows
 
 
-def detect_openings(points, walls, storey, *, station=None, sensors=None, settings, first_ids=(1, 1)):
+def detect_openings(points, walls, storey, *, station=None, sensors=None, settings, first_ids=(1, 1), here=None):
     """The windows and doors of ``storey`` in ``walls``: an :class:`Openings`.
 
     Parameters
@@ -349,6 +356,11 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
     first_ids : (int, int)
         The first window and door numbers (ids ``N<k>`` and ``D<k>``), so that
         several storeys get unique ids.
+    here : (s,) bool, optional
+        Which stations stand on this storey (:func:`.station_storeys`); the
+        unknown sensors of the others are not estimated, nor their rays traced,
+        here: their few points in this storey's heights do not locate them.
+        ``None``: all of them.
 
     Walls, and the stations tracing their rays, are handled ``threads`` at a time (the
     same results in the same order).
@@ -364,7 +376,7 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
         low, high = storey.floor - settings.face_outside, top + settings.face_outside
         # the sensors are estimated, and each station's points sorted around its sensor, in the pool while the
         # walls' points are taken, indexed and gathered in this thread
-        ahead = lambda: _stations(points, low, high, station, sensors, storey.floor, settings)  # noqa: E731
+        ahead = lambda: _stations(points, low, high, station, sensors, storey.floor, settings, here)  # noqa: E731
         known = pool.submit(ahead) if pool is not None else None
         # the rows of the walls' points (None: all of them), indexed without a copy
         wall_rows = _storey_rows(points, low, high, slabs=(storey.floor, storey.ceiling), band=settings.slab_band)

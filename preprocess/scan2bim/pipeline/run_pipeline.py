@@ -174,15 +174,19 @@ def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
     windows, doors = (), ()
     # --- openings (issue 5, scan2bim.openings) plug in here: -------------------------------------
     from ..openings.detect_openings import detect_openings
+    from ..openings.station_storeys import station_storeys
     windows, doors = [], []
-    for storey, spacing in zip(levels, spacings):
+    # each station's sensor, where the file does not give it, is estimated on the storey it stands on only
+    every = max(1, -(-len(points) // settings.get("openings").ray_points))
+    home = station_storeys(points, levels, station=cloud.station, every=every)
+    for k, (storey, spacing) in enumerate(zip(levels, spacings)):
         opening_settings = adapt_opening_settings(settings.get("openings"), spacing)
         if opening_settings != settings.get("openings"):
             log.info("%s: points %.3f m apart: opening cells of %.3f m", storey.name, spacing,
                      opening_settings.cell)
         found = stages.run("detect_openings", storey.name, len(points), detect_openings, points, walls, storey,
                            station=cloud.station, sensors=sensors, settings=opening_settings,
-                           first_ids=(len(windows) + 1, len(doors) + 1),
+                           first_ids=(len(windows) + 1, len(doors) + 1), here=home == k,
                            count=lambda r: len(r.windows) + len(r.doors))
         windows.extend(found.windows)
         doors.extend(found.doors)

@@ -7,6 +7,7 @@ from scan2bim.evaluate.evaluate_handoff import evaluate_handoffs
 from scan2bim.levels.detect_levels import Storey
 from scan2bim.openings.detect_openings import detect_openings
 from scan2bim.openings.settings import OpeningSettings
+from scan2bim.openings.station_storeys import station_storeys
 from scan2bim.simulate.settings import SimulateSettings
 from scan2bim.simulate.simulate_scan import simulate_scan
 
@@ -39,3 +40,24 @@ def test_walls_and_stations_handled_in_threads_give_the_same_openings_as_one_aft
              for threads in (1, 3)]
     assert found[0].windows and found[0].doors
     assert found[0] == found[1]
+
+
+def test_on_two_storeys_a_station_s_sensor_is_estimated_on_its_own_storey_only_so_no_false_opening_appears():
+    # Without sensor positions (a LAS file), a ground-floor station's few points in the upper storey's heights
+    # (outside, seen through the windows) once put its sensor metres outside the building, and its points
+    # looked like rays through the upper walls: a false window, and a door lost among fake rays.
+    scan = simulate_scan("twostorey", seed=1, settings=SimulateSettings(resolution_factor=1.5))
+    truth = scan.truth
+    points = scan.points - np.asarray(scan.origin)
+    storeys = [Storey(lv.name, lv.elevation, lv.elevation + lv.height) for lv in truth.manifest.levels]
+    home = station_storeys(points, storeys, station=scan.station, every=1)
+    assert home.tolist() == scan.station_levels.tolist()
+    windows, doors = [], []
+    for k, storey in enumerate(storeys):
+        found = detect_openings(points, truth.walls, storey, station=scan.station, settings=OpeningSettings(),
+                                first_ids=(len(windows) + 1, len(doors) + 1), here=home == k)
+        windows.extend(found.windows)
+        doors.extend(found.doors)
+    scores = evaluate_handoffs(truth, replace(truth, windows=tuple(windows), doors=tuple(doors)))
+    assert scores.doors.precision == 1.0 and scores.doors.recall == 1.0
+    assert scores.windows.precision == 1.0 and scores.windows.recall >= 0.9
