@@ -166,6 +166,13 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
                   "u1": _reveal(u[rows & (u >= uc) & (u <= hu1 + s)], settings),
                   "v0": _reveal(v[cols & (v >= hv0 - s) & (v <= vc)], settings),
                   "v1": _reveal(v[cols & (v >= vc) & (v <= hv1 + s)], settings)}
+        # a reveal lies where the faces stop: faces seen on the hole's side of it (each face that shows the
+        # edge) put it inside solid wall, so it is a face's points the thickness band took in, not a jamb
+        for key, upper in (("u0", True), ("u1", False), ("v0", True), ("v1", False)):
+            if reveal[key] is not None and edges[key]:
+                past = (min(edges[key]) - reveal[key]) if upper else (reveal[key] - max(edges[key]))
+                if past > settings.reveal_spread:
+                    reveal[key] = None
         got, unseen = {}, []
         for key, values in edges.items():
             got[key] = reveal[key] if reveal[key] is not None else float(np.mean(values)) if values else coarse[key]

@@ -33,3 +33,42 @@ def test_a_dense_scans_opening_keeps_the_holes_edge_there():
     near, hole, rays = _window_beside_a_cupboard(np.random.default_rng(5))
     m = measure_opening(near, FRAME, hole, rays, settings=OpeningSettings())
     assert abs(m.u0 - 1.0) <= 0.05 and m.u1 >= 2.9
+
+
+def _both_faces(holes, hidden=(), step=0.02):
+    """Points on both faces (n = +-0.1) of FRAME's wall except inside ``holes`` and ``hidden`` (u0, u1, v0, v1)."""
+    u, v = np.meshgrid(np.arange(step / 2, 5.0, step), np.arange(step / 2, 2.5, step))
+    u, v = u.ravel(), v.ravel()
+    keep = np.ones(u.size, bool)
+    for u0, u1, v0, v1 in tuple(holes) + tuple(hidden):
+        keep &= ~((u > u0) & (u < u1) & (v > v0) & (v < v1))
+    u, v = u[keep], v[keep]
+    return np.r_[u, u], np.r_[np.full(u.size, 0.1), np.full(u.size, -0.1)], np.r_[v, v]
+
+
+def _points(u, n, v):
+    return WallPoints(np.asarray(u, float), np.asarray(n, float), np.asarray(v, float), np.zeros(len(u), int))
+
+
+def test_a_line_of_points_inside_the_thickness_where_both_faces_run_on_is_not_the_jamb():
+    # a scan line of the wall's far face, which the thickness band took in, 15 cm past the window's end jamb:
+    # both faces show wall between it and the window, so it is not a reveal and the jamb stays where they stop
+    window = (1.0, 2.0, 1.0, 2.0)
+    u, n, v = _both_faces([window])
+    line_v = np.arange(1.05, 1.95, 0.02)
+    u, n, v = np.r_[u, np.full(line_v.size, 2.15)], np.r_[n, np.full(line_v.size, 0.075)], np.r_[v, line_v]
+    hole = Hole(THROUGH, *window, 80, 0.4, seed=window, visible=window)
+    m = measure_opening(_points(u, n, v), FRAME, hole, settings=OpeningSettings())
+    assert abs(m.u1 - 2.0) <= 0.03 and abs(m.u0 - 1.0) <= 0.03
+
+
+def test_a_true_reveal_where_the_faces_stop_still_measures_the_jamb():
+    window = (1.0, 2.0, 1.0, 2.0)
+    u, n, v = _both_faces([window])
+    depth, height = np.meshgrid(np.arange(-0.07, 0.071, 0.01), np.arange(1.05, 1.95, 0.02))
+    u = np.r_[u, np.full(depth.size, 2.005)]
+    n, v = np.r_[n, depth.ravel()], np.r_[v, height.ravel()]
+    hole = Hole(THROUGH, *window, 80, 0.4, seed=window, visible=window)
+    m = measure_opening(_points(u, n, v), FRAME, hole, settings=OpeningSettings())
+    assert abs(m.u1 - 2.005) <= 0.003 and "u1" not in m.unseen
+
