@@ -186,6 +186,10 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
     # and columns of the opening just measured
     if got["u1"] - got["u0"] > 2 * c and got["v1"] - got["v0"] > 2 * c:
         got, unseen, faces, revealed = measure(got["u0"], got["u1"], got["v0"], got["v1"])
+    elif hole.seed is not None:
+        # the hole's rows were mostly wall (it grew along a shadow's edge above or below the opening): its
+        # jambs came out at the middle; measured in the rows and columns rays crossed instead
+        got, unseen, faces, revealed = measure(*(float(x) for x in hole.seed))
     # a face stopping well short of the hole's cells that rays crossed or nothing hid, with a shadow between:
     # the jamb, or a shadow's edge (an open leaf's beside its hinge jamb) with the jamb hidden behind it
     shadowed = ()

@@ -72,3 +72,19 @@ def test_a_true_reveal_where_the_faces_stop_still_measures_the_jamb():
     m = measure_opening(_points(u, n, v), FRAME, hole, settings=OpeningSettings())
     assert abs(m.u1 - 2.005) <= 0.003 and "u1" not in m.unseen
 
+
+def test_a_hole_grown_far_above_its_window_along_a_shadow_is_measured_where_its_rays_crossed():
+    # a tall box hid the wall left of 0.6 m at every height; the hole crept up the strip between its shadow and
+    # the face to 2.4 m: measured in the hole's rows, both jambs came out at its middle. Its start jamb is in the
+    # shadow, so it is listed unseen, and the window reaches at least as far as the rays through it.
+    window = (0.5, 1.4, 0.8, 1.7)
+    u, n, v = _both_faces([window], hidden=[(0.0, 0.6, 0.0, 2.5)])
+    strip = ~((u > 0.6) & (u < 0.68) & (v > 0.6) & (v < 2.4))
+    u, n, v = u[strip], n[strip], v[strip]
+    rng = np.random.default_rng(3)
+    ru, rv = rng.uniform(0.68, 1.38, 300), rng.uniform(0.82, 1.68, 300)
+    hole = Hole(THROUGH, 0.6, 1.4, 0.6, 2.4, 300, 0.3, seed=(0.68, 1.38, 0.8, 1.7), visible=(0.6, 1.4, 0.6, 2.4))
+    m = measure_opening(_points(u, n, v), FRAME, hole, WallRays(ru, rv, np.zeros(0), np.zeros(0)),
+                        settings=OpeningSettings())
+    assert abs(m.u1 - 1.4) <= 0.03 and abs(m.v0 - 0.8) <= 0.03 and abs(m.v1 - 1.7) <= 0.03
+    assert "u0" in m.unseen and m.u0 <= 0.69
