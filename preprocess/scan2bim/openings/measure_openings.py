@@ -119,6 +119,7 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
     opening, so its edges are at least as far out as the rays that crossed it.
     """
     s, c = settings.edge_search, settings.cell
+    everything = near
     # a sparse scan's empty cells may just be unscanned: its hole runs on beyond the opening, so the edges are
     # looked for around the cells rays passed through
     around = hole.search() if settings.edges_from == "rays" else (hole.u0, hole.u1, hole.v0, hole.v1)
@@ -190,6 +191,16 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
         # the hole's rows were mostly wall (it grew along a shadow's edge above or below the opening): its
         # jambs came out at the middle; measured in the rows and columns rays crossed instead
         got, unseen, faces, revealed = measure(*(float(x) for x in hole.seed))
+    # a jamb no face or reveal showed near the cells rays crossed may still show its reveal farther out, where
+    # the station that saw it had no ray through the opening beside it: looked for up to where the faces resume
+    bound = dict(zip(("u0", "u1", "v0", "v1"), hole.bound)) if visible is not None and hole.bound else {}
+    for key in [k for k in ("u0", "u1") if k in unseen and k in bound and through]:
+        at = _far_jamb(everything, frame, key, got, bound[key], rays, settings)
+        if at is not None:
+            log.debug("wall %s: the unseen %s jamb at %.3f shows its reveal at %.3f", frame.wall_id, key, got[key], at)
+            got[key] = at
+            unseen.remove(key)
+            revealed.append(key)
     # a face stopping well short of the hole's cells that rays crossed or nothing hid, with a shadow between:
     # the jamb, or a shadow's edge (an open leaf's beside its hinge jamb) with the jamb hidden behind it
     shadowed = ()
@@ -200,10 +211,45 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
     if rays is not None and through:
         got = _cover_rays(got, rays, around, settings)
     thickness, centre = _reveal_thickness(near, got, settings) if faces else (float("nan"), float("nan"))
-    bound = dict(zip(("u0", "u1", "v0", "v1"), hole.bound)) if visible is not None and hole.bound else {}
     limits = tuple((key, float(bound[key])) for key in unseen if key in bound)
     return Measured(got["u0"], got["u1"], max(0.0, got["v0"]), min(frame.height, got["v1"]), faces,
                     thickness, centre, tuple(unseen), shadowed, limits)
+
+
+def _far_jamb(near, frame, key, got, reach, rays, settings):
+    """The reveal of the unseen jamb ``key`` (``"u0"`` or ``"u1"``) of the opening ``got``, beyond where it was
+    measured and at most to ``reach`` (where the wall's faces resume), or ``None``.
+
+    A reveal is one plane across the wall's thickness (:func:`_reveal`) in the opening's rows, spanning at
+    least ``far_reveal_depth`` of the thickness (a shelf side or a leaf's edge is thinner), with no ray through
+    the wall within ``edge_search`` beyond it (beyond a jamb stands wall, not another opening). The nearest
+    such plane to the opening is the jamb.
+    """
+    c, spread = settings.cell, settings.reveal_spread
+    sign = -1.0 if key == "u0" else 1.0
+    lo, hi = sorted((got[key] - sign * c, reach + sign * 2.0 * c))
+    pick = (near.u >= lo) & (near.u <= hi) & (near.v >= got["v0"] + c) & (near.v <= got["v1"] - c)
+    u, n = near.u[pick], near.n[pick]
+    inner = face_masks(WallPoints(u, n, near.v[pick], near.rows[pick]), frame, settings=settings)[2]
+    u, n = u[inner], n[inner]
+    if len(u) < settings.min_reveal_points:
+        return None
+    planes = np.floor((u - lo) / spread).astype(np.int64)
+    for b in np.unique(planes)[::-1 if key == "u0" else 1]:
+        mine = np.abs(planes - b) <= 1
+        at = _reveal(u[mine], settings)
+        if at is None:
+            continue
+        depth = np.quantile(n[mine], [0.1, 0.9])
+        if depth[1] - depth[0] < settings.far_reveal_depth * 2.0 * frame.half:
+            continue
+        if rays is not None:
+            beyond = (rays.u - at) * sign
+            crossing = (beyond > c) & (beyond <= settings.edge_search) & (rays.v >= got["v0"]) & (rays.v <= got["v1"])
+            if crossing.sum() >= settings.min_through_rays:
+                return None
+        return at
+    return None
 
 
 def _cover_rays(edges, rays, box, settings):

@@ -122,6 +122,9 @@ class OpeningSettings:
                                   "on each side (stray rays).", low=0.0, high=0.2)
     min_reveal_points: int = setting(20, "Fewest reveal points that measure a wall's thickness.",
                                      low=3, high=100000)
+    far_reveal_depth: float = setting(0.3, "Share of the wall's thickness a reveal must span to measure a jamb no "
+                                      "ray through the opening came near (farther out, up to where the faces "
+                                      "resume).", low=0.0, high=1.0)
     # door_swing
     min_leaf_points: int = setting(30, "Fewest points that show an open door leaf beside its opening.",
                                    low=1, high=100000)

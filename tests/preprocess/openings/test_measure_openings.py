@@ -88,3 +88,32 @@ def test_a_hole_grown_far_above_its_window_along_a_shadow_is_measured_where_its_
                         settings=OpeningSettings())
     assert abs(m.u1 - 1.4) <= 0.03 and abs(m.v0 - 0.8) <= 0.03 and abs(m.v1 - 1.7) <= 0.03
     assert "u0" in m.unseen and m.u0 <= 0.69
+
+
+def _window_with_a_shadowed_end(reveal_at, rays_beyond=False):
+    """A window from 1.0 m whose end jamb stands at ``reveal_at`` (its reveal scanned across the thickness), the
+    wall's faces hidden from 1.7 m (where the rays through it stopped) to 2.8 m: a shelf stood in front."""
+    window = (1.0, reveal_at, 1.0, 2.0)
+    u, n, v = _both_faces([window], hidden=[(1.7, 2.8, 0.0, 2.5)])
+    depth, height = np.meshgrid(np.arange(-0.07, 0.071, 0.01), np.arange(1.05, 1.95, 0.02))
+    u = np.r_[u, np.full(depth.size, reveal_at)]
+    n, v = np.r_[n, depth.ravel()], np.r_[v, height.ravel()]
+    rng = np.random.default_rng(4)
+    ru, rv = rng.uniform(1.02, 1.68, 200), rng.uniform(1.02, 1.98, 200)
+    if rays_beyond:         # another opening's rays just past the plane
+        ru, rv = np.r_[ru, rng.uniform(reveal_at + 0.06, reveal_at + 0.2, 100)], np.r_[rv, rng.uniform(1.1, 1.9, 100)]
+    hole = Hole(THROUGH, 1.0, 1.7, 1.0, 2.0, 200, 0.4, seed=(1.0, 1.7, 1.0, 2.0), visible=(1.0, 1.7, 1.0, 2.0),
+                bound=(0.9, 2.8, 0.9, 2.1))
+    return _points(u, n, v), hole, WallRays(ru, rv, np.zeros(0), np.zeros(0))
+
+
+def test_a_jamb_beyond_where_the_rays_stopped_is_measured_on_its_reveal_up_to_where_the_faces_resume():
+    near, hole, rays = _window_with_a_shadowed_end(2.3)
+    m = measure_opening(near, FRAME, hole, rays, settings=OpeningSettings())
+    assert abs(m.u1 - 2.3) <= 0.01 and "u1" not in m.unseen and abs(m.u0 - 1.0) <= 0.03
+
+
+def test_a_reveal_with_rays_through_the_wall_beyond_it_is_another_opening_s_and_the_jamb_stays_unseen():
+    near, hole, rays = _window_with_a_shadowed_end(2.3, rays_beyond=True)
+    m = measure_opening(near, FRAME, hole, rays, settings=OpeningSettings())
+    assert "u1" in m.unseen and m.u1 < 2.0
