@@ -10,7 +10,8 @@ above it. Beside its near end (the hinge) on one side the face goes on; on
 the other side a door-sized stretch of the face is missing: that is the
 doorway, unless something stands in front of it (furniture hides the wall
 there, and a bookcase's side looks like a leaf). Its far jamb is where the face resumes (or, unseen, the leaf's
-length); its head is where the face resumes above it (or the leaf's top).
+length); its head is where the face resumes just above it (or the leaf's top, when the face resumes only
+``leaf_head_gap`` or more above the leaf: the edge of the leaf's shadow).
 
 The points in front of a face are grouped in plan (connected ``leaf_eps``
 cells holding at least ``leaf_cell_points`` each); each group is a candidate, judged by its principal direction and spread. The swing is
@@ -167,7 +168,8 @@ def find_hidden_doors(near, frame, *, sensor_u=None, settings, faces=None):
             seen_from = seen_from[np.isfinite(seen_from)]
             if len(seen_from) and np.mean((seen_from - hinge) * toward > 0) < 0.5:
                 hinge += toward * settings.leaf_thickness
-                a, b = (hinge, b) if k == 0 else (a, hinge)
+                # the leaf spans the doorway from the jamb: its far end moves with the hinge
+                a, b = (hinge, hinge + length) if k == 0 else (hinge - length, hinge)
             # the far jamb: where the face resumes beside the doorway
             reach = settings.edge_search
             body = (fv >= settings.leaf_low) & (fv <= top - settings.recess_bound)
@@ -184,6 +186,10 @@ def find_hidden_doors(near, frame, *, sensor_u=None, settings, faces=None):
             above = fv[(fu >= u0 + settings.cell) & (fu <= u1 - settings.cell) & (fv >= top)
                        & (fv <= top + settings.recess_bound)]
             head = float(np.quantile(above, settings.edge_quantile)) if len(above) else top
+            if head - top >= settings.leaf_head_gap:
+                # the face resumes well above the leaf: where the leaf's shadow ended, seen over it; the head is
+                # hidden between, and the leaf's top is the most that is known
+                head, above = top, above[:0]
             unseen += () if len(above) else ("v1",)
             doors.append(HiddenDoor(u0, u1, head, Swing("start" if k == 0 else "end", side), unseen))
     return tuple(sorted(doors, key=lambda d: d.u0))

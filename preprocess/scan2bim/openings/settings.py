@@ -134,6 +134,9 @@ class OpeningSettings:
                                  "its plane: a thin leaf, not furniture.", low=0.005, high=0.2)
     leaf_thickness: float = setting(0.04, "Thickness (m) of a door leaf: seen from the wall's side, an open leaf's "
                                     "face stands this far from its jamb.", low=0.0, high=0.1)
+    leaf_head_gap: float = setting(0.03, "An open leaf's top this far (m) or more below where the wall's face resumes "
+                                   "above it: that is the leaf's shadow edge, so the door's head is taken at the "
+                                   "leaf's top and listed unseen.", low=0.005, high=0.5)
     leaf_eps: float = setting(0.05, "Plan cell (m) in which the points in front of a face are grouped into "
                               "leaves (connected cells).", low=0.01, high=0.5)
     leaf_cell_points: int = setting(3, "Fewest points in a plan cell that belong to a leaf (fewer are noise).",

@@ -63,3 +63,21 @@ def test_a_window_whose_sill_is_low_but_which_reaches_a_doors_height_is_not_repo
     found = detect_openings(points, [host_wall()], STOREY, station=np.zeros(len(points), dtype=np.int32),
                             sensors=sensor[None, :], settings=SETTINGS)
     assert found.windows == ()
+
+
+def test_a_door_whose_far_jamb_is_unseen_is_as_wide_as_its_leaf_from_the_jamb_the_leaf_is_hinged_on():
+    rng = np.random.default_rng(25)
+    # seen from the wall's side, past the leaf: a cupboard hides the face beyond the far jamb
+    face = face_grid(1, [DOOR], rng=rng, hidden=[(2.9, 3.6, 0.0, 2.5)])
+    _windows, (d,) = _detect([face, _leaf(2.0, 2.0 - SETTINGS.leaf_thickness, rng=rng, width=0.9)])
+    assert "end" in d.unseen_edges
+    assert abs(d.width - 0.9) <= 0.02
+
+
+def test_a_face_resuming_well_above_the_leaf_is_its_shadow_so_the_head_is_the_leaf_s_top_and_unseen():
+    rng = np.random.default_rng(26)
+    # over the leaf's top (2.09 m) the station saw the wall above the door only from 2.16 m up
+    face = face_grid(1, [DOOR], rng=rng, hidden=[(2.0, 2.9, 2.1, 2.16)])
+    _windows, (d,) = _detect([face, _leaf(2.0, 2.0 - SETTINGS.leaf_thickness, rng=rng)])
+    assert "head" in d.unseen_edges
+    assert abs(d.height - 2.09) <= 0.02
