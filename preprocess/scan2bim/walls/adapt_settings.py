@@ -59,7 +59,9 @@ def adapt_settings(settings, spacing):
     and its pieces of one wall lie further apart, so ``top_search`` and
     ``merge_offset`` grow with ``f²``; it sees less of its corners
     (``exterior_extension`` grows with ``f``), and its far walls are taken from
-    the footprint's edge (``edge_faces``).
+    the footprint's edge (``edge_faces``). Its faces keep their direction's angle
+    (``face_tilt`` 0): their bands, ``f`` times wider, take in a wall a degree off,
+    and a slope fitted through their few cells would follow furniture as well.
 
     >>> s = adapt_settings(WallSettings(), 0.036)
     >>> round(s.voxel_size, 3), s.min_column_bins, round(s.direction_separation, 1)
@@ -82,4 +84,4 @@ def adapt_settings(settings, spacing):
         direction_separation=max(min(s.direction_separation * f * f, s.max_adapt_separation), s.direction_separation),
         direction_tolerance=max(min(s.direction_tolerance * f, s.max_adapt_tolerance), s.direction_tolerance),
         surface_band=s.surface_band * f, min_column_bins=max(2, int(round(s.min_column_bins / f))),
-        free_cell=s.free_cell * f ** 0.5)
+        free_cell=s.free_cell * f ** 0.5, face_tilt=0.0)

@@ -270,14 +270,25 @@ def _faces_along(cols, sel, k, theta, min_cells, s):
     free = np.ones(len(sel), dtype=bool)
     lintel = _lintels(cols, n, u, s)
     top_near = _lintels(cols, n, u, s, band=max(s.top_search, s.face_band))
+    max_slope = np.tan(np.radians(s.face_tilt))
     out = []
     for p in peaks:
         centre = lo + (p + 0.5) * s.offset_bin
         near = free & (np.abs(d - centre) <= s.face_band)
         if near.sum() < min_cells:
             continue
-        centre = float(np.median(d[near]))
+        centre, slope, mid = float(np.median(d[near])), 0.0, float(np.median(t[near]))
         near = free & (np.abs(d - centre) <= s.face_band)
+        # the band follows the face's own line, up to face_tilt off its direction: a wall a degree off the
+        # walls it is taken as parallel to drifts out of a band at one offset, and its far end would be lost
+        for _ in range(s.refine_rounds if max_slope > 0 else 0):
+            if near.sum() < 3:
+                break
+            dt = t[near] - mid
+            fitted = float(np.polyfit(dt, d[near], 1)[0]) if np.ptp(dt) > 0 else 0.0
+            slope = fitted if abs(fitted) <= max_slope else 0.0
+            centre = float(np.median(d[near] - slope * dt))
+            near = free & (np.abs(d - centre - slope * (t - mid)) <= s.face_band)
         free &= ~near
         idx = np.flatnonzero(near)
         for r in _past_doors([idx[run] for run in _runs(t[idx], s.max_face_gap)], t, lintel(centre), s):

@@ -93,6 +93,9 @@ class WallSettings:
                                 low=0.001, high=0.1)
     face_band: float = setting(0.02, "Half-width (m) of a face: cells this close to a face line belong to it.",
                                low=0.003, high=0.2)
+    face_tilt: float = setting(1.5, "Largest angle (degrees) a face's band turns off its direction to follow the "
+                               "face's own line (a wall a degree off the walls it is taken as parallel to); a "
+                               "face farther off keeps the direction's angle.", low=0.0, high=10.0)
     max_face_gap: float = setting(0.3, "A face is split where its cells leave a gap longer than this (m).",
                                   low=0.02, high=5.0)
     coverage_step: float = setting(0.1, "Step (m) along a face at which its coverage and its reach to the "

@@ -52,3 +52,28 @@ def test_a_wall_runs_on_past_a_door_near_its_end_only_when_the_lintel_bridges_it
     (face,) = find_wall_planes(cols, ceiling=2.7).faces
     ys = sorted(face.point(np.array([face.t0, face.t1]))[:, 1])
     assert ys == pytest.approx([0.0, end], abs=0.03)
+
+
+def _face_points(start, end, rng, step=0.01, height=2.7):
+    """Points of a vertical face from ``start`` to ``end`` (plan), floor to ``height``."""
+    start, end = np.asarray(start, float), np.asarray(end, float)
+    length = float(np.hypot(*(end - start)))
+    t, z = np.meshgrid(np.arange(0.0, length, step), np.arange(0.05, height, 0.02))
+    xy = start + np.outer(t.ravel() / length, end - start)
+    return np.c_[xy + rng.normal(0, 0.002, xy.shape), z.ravel()]
+
+
+def test_a_wall_a_degree_off_two_long_walls_is_found_along_its_whole_length():
+    # two long walls along x; between them a 6.4 m wall 0.85 degrees off them: one direction for all three
+    # (within direction_separation), so a band at one offset kept only 4 m of it, and its end lost its junction
+    from scan2bim.walls.clean_storey import voxel_columns
+    rng = np.random.default_rng(7)
+    turn = np.radians(0.85)
+    inner_end = (6.4 * np.cos(turn), 2.0 + 6.4 * np.sin(turn))
+    pts = np.vstack([_face_points((0.0, 0.0), (12.0, 0.0), rng), _face_points((0.0, 5.0), (12.0, 5.0), rng),
+                     _face_points((0.0, 2.0), inner_end, rng)])
+    cols = voxel_columns(pts, voxel_size=0.02, z_bin=0.1, reach_z=2.65)
+    wf = find_wall_planes(cols, ceiling=2.7)
+    assert len(wf.directions) == 1
+    (inner,) = [f for f in wf.faces if 1.5 < abs(f.offset) < 3.5]
+    assert inner.length == pytest.approx(6.4, abs=0.05)
