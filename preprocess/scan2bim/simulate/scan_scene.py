@@ -25,6 +25,11 @@ OBSTACLE_CLEARANCE = 0.3
 _CANDIDATES = 30
 #: Most draws per station: a room with little free floor gives fewer candidates.
 _MAX_DRAWS = 3000
+#: Stations a room gets beyond its count while its stations see less than ``station_coverage`` of its walls.
+_EXTRA = 2
+#: Step (m) of the points along a room's walls whose visibility is counted, and their inset (m) from them.
+_OUTLINE_STEP = 0.25
+_OUTLINE_INSET = 0.05
 #: Typical range (m) over which a registration error's turn is scaled to its size.
 _LEVER = 5.0
 
@@ -87,6 +92,33 @@ class _Floor:
         return (self.inner if not self.inner.is_empty else Polygon(self.room.outline)).representative_point()
 
 
+class _Outline:
+    """Points along a room's walls (``_OUTLINE_STEP`` apart, just inside it) and which a position sees.
+
+    A position sees a point when the straight line between them stays in the room (furniture aside): in
+    a convex room every position sees them all.
+    """
+
+    def __init__(self, room_poly):
+        self.room = room_poly.buffer(1e-6)
+        self.convex = room_poly.convex_hull.area - room_poly.area <= 1e-6 * room_poly.area
+        ring = room_poly.buffer(-_OUTLINE_INSET).exterior if not room_poly.buffer(-_OUTLINE_INSET).is_empty \
+            else room_poly.exterior
+        along = np.arange(0.0, ring.length, _OUTLINE_STEP)
+        self.points = shapely.get_coordinates(shapely.line_interpolate_point(ring, along))
+        shapely.prepare(self.room)
+
+    def __len__(self):
+        return len(self.points)
+
+    def sees(self, p):
+        """Which of the points the position ``p`` (a Point) sees: an ``(n,)`` bool array."""
+        if self.convex:
+            return np.ones(len(self.points), dtype=bool)
+        lines = shapely.linestrings(np.stack([np.broadcast_to([p.x, p.y], self.points.shape), self.points], axis=1))
+        return shapely.within(lines, self.room)
+
+
 def place_stations(plan, obstacles, *, rng, settings):
     """The stations of ``plan``: about one per ``station_area`` m² of each room, at least one.
 
@@ -94,8 +126,10 @@ def place_stations(plan, obstacles, *, rng, settings):
     whatever its area: one station cannot see the far end of a corridor past open door leaves.
     Each station draws positions in the room (see :class:`_Floor`) until ``_CANDIDATES`` are
     free (clear of the walls and of furniture and door swings), or ``_MAX_DRAWS`` were drawn;
-    the free one farthest from the room's other stations wins. Where none is free, the station
-    takes the free floor's representative point.
+    the free one that sees most of the room's walls the others do not (:class:`_Outline`), then
+    the one farthest from them, wins. Where none is free, the station takes the free floor's
+    representative point. A room whose stations see less than ``station_coverage`` of its walls
+    (an L-shaped room) gets up to ``_EXTRA`` more, while a free spot sees more of them.
     """
     out = []
     for level in plan.levels:
@@ -105,21 +139,27 @@ def place_stations(plan, obstacles, *, rng, settings):
             floor = _Floor(room, room_poly.buffer(-WALL_CLEARANCE), blocked)
             count = max(1, int(round(room_poly.area / settings.station_area)),
                         int(math.ceil(floor.length / settings.station_spacing)))
+            outline = _Outline(room_poly)
+            seen = np.zeros(len(outline), dtype=bool)
             mine = []
-            for _ in range(count):
-                best, best_d, free = None, -1.0, 0
+            while len(mine) < count or (seen.mean() < settings.station_coverage and len(mine) < count + _EXTRA):
+                best, best_key, free = None, None, 0
                 for _try in range(_MAX_DRAWS):
                     p = floor.draw(rng)
                     if p is None:
                         continue
-                    d = min([p.distance(q) for q in mine], default=1e9)
-                    if d > best_d:
-                        best, best_d = p, d
+                    # first what it adds to the walls seen, then its distance from the others
+                    key = (int((outline.sees(p) & ~seen).sum()), min([p.distance(q) for q in mine], default=1e9))
+                    if best_key is None or key > best_key:
+                        best, best_key = p, key
                     free += 1
                     if free == _CANDIDATES:
                         break
+                if len(mine) >= count and (best is None or best_key[0] == 0):
+                    break           # no free spot sees more of the room's walls
                 if best is None:
                     best = floor.fallback()
+                seen |= outline.sees(best)
                 mine.append(best)
                 z = level.elevation + float(rng.uniform(settings.station_height_min, settings.station_height_max))
                 out.append(Station((best.x, best.y, z), float(rng.uniform(0.0, 2.0 * math.pi)), level.index, room.id))

@@ -28,6 +28,9 @@ class SimulateSettings:
     station_height_max: float = setting(1.8, "Highest scanner height above the floor, in metres.", low=0.3, high=3.0)
     station_area: float = setting(
         30.0, "Floor area (m²) one station covers; bigger rooms get more stations.", low=5.0, high=500.0)
+    station_coverage: float = setting(
+        0.95, "Share of a room's walls (furniture aside) its stations should see; a room seen less, such as an "
+        "L-shaped one, gets up to two more stations.", low=0.0, high=1.0)
     station_spacing: float = setting(
         10.0, "Length (m) of a room one station covers; longer rooms and corridors get one more station for each "
         "such length, as a surveyor would place them.", low=2.0, high=100.0)

@@ -65,3 +65,17 @@ def test_a_corridor_gets_a_station_for_every_ten_metres_spread_along_it(seed):
     ticks = [centre.interpolate(t, normalized=True) for t in np.linspace(0.0, 1.0, 41)]
     gap = max(min(t.distance(shapely.Point(s.position[:2])) for s in mine) for t in ticks)
     assert gap < SETTINGS.station_spacing, (corridor.id, gap)
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_the_stations_of_each_room_of_the_l_shaped_flat_see_nearly_all_its_walls(seed):
+    # apartment seed 1's L-shaped room once had one station, in one arm, behind the plane of a wall of the
+    # other: no station saw that wall or its window
+    plan, _obstacles, stations = _stations("apartment", seed)
+    for room in plan.levels[0].rooms:
+        outline = Polygon(room.outline)
+        ring = outline.buffer(-0.05).exterior
+        targets = [ring.interpolate(d) for d in np.arange(0.0, ring.length, 0.2)]
+        mine = [shapely.Point(s.position[:2]) for s in stations if s.room == room.id]
+        seen = [any(LineString([p, q]).within(outline.buffer(1e-6)) for p in mine) for q in targets]
+        assert np.mean(seen) >= 0.9, (room.id, np.mean(seen))
