@@ -56,6 +56,9 @@ class Cloud:
     sensors: Optional[np.ndarray]  # (S, 3) float64 local sensor positions by station (NaN where unknown)
     sources: tuple                 # one scan2bim.handoff.model.Source per input file
     dropped: int                   # non-finite points dropped
+    #: (N,) uint16 how many points read each voxel centroid stands for (at most 65535), or None when all are
+    #: kept: where a sensor stood shows in the density of its points, which the voxels even out
+    counts: Optional[np.ndarray] = None
 
 
 def supported_formats():
@@ -197,7 +200,7 @@ def read_clouds(paths, *, settings=ReadSettings(), progress=True):
             first_station += stations_here
             sources.append(Source(file=path.name, size=path.stat().st_size, sha256=digest.result(), points=read))
             log.info("read %s: %d points", path, read)
-    points, station = sums.result()
+    points, station, counts = sums.result(with_counts=True)
     origin = origin if origin is not None else (0.0, 0.0, 0.0)
     sensors = np.concatenate(sensor_rows) - np.asarray(origin) if sensor_rows else None
     if not stationed or sensors is None:
@@ -207,6 +210,6 @@ def read_clouds(paths, *, settings=ReadSettings(), progress=True):
     if dropped:
         log.warning("dropped %d non-finite (NaN or infinite) points", dropped)
     result = Cloud(points=points, origin=tuple(origin), station=station, sensors=sensors,
-                   sources=tuple(sources), dropped=dropped)
+                   sources=tuple(sources), dropped=dropped, counts=counts)
     check_cloud(result, settings=settings, names=[str(p) for p in paths])
     return result

@@ -214,8 +214,10 @@ class VoxelSums:
             self.parts[station] = [_merged(parts)]
             self.held[station] = self.reduced[station] = len(self.parts[station][0][0])
 
-    def result(self):
-        """``(points, station)``: the ``(m, 3)`` centroids (or points) and their stations, by station.
+    def result(self, *, with_counts=False):
+        """``(points, station)``: the ``(m, 3)`` centroids (or points) and their stations, by station; with
+        ``with_counts``, also how many points each centroid stands for (``uint16``, at most 65535), or ``None``
+        when every point is kept.
 
         The stations come in the smallest unsigned type that holds them
         (``uint8`` up to 256 stations): a 100 M point scan keeps tens of
@@ -230,6 +232,7 @@ class VoxelSums:
         held = sum(len(part) if self.voxel <= 0 else len(part[0]) for parts in self.parts.values() for part in parts)
         points = np.empty((held, 3))
         station = np.empty(held, dtype=np.min_scalar_type(stations[-1] if stations else 0))
+        weight = np.empty(held, dtype=np.uint16) if with_counts and self.voxel > 0 else None
         stop = 0
         freed = 0
         for s in stations:
@@ -239,6 +242,8 @@ class VoxelSums:
                 _, sums, counts = _merged(parts) if len(parts) > 1 else parts[0]
                 for column in sums:  # centroids in place of the sums; keys and counts go
                     column /= counts
+                if weight is not None:
+                    weight[stop:stop + len(counts)] = np.minimum(counts, np.iinfo(np.uint16).max)
                 parts = [sums]
                 del sums, counts
             parts.reverse()
@@ -257,7 +262,11 @@ class VoxelSums:
                 freed = 0
         points.resize((stop, 3), refcheck=False)  # in place: nothing else refers to them
         station.resize(stop, refcheck=False)
-        return points, station
+        if not with_counts:
+            return points, station
+        if weight is not None:
+            weight.resize(stop, refcheck=False)
+        return points, station, weight
 
 
 def _nbytes(part):

@@ -43,7 +43,7 @@ from .fit_faces import fit_faces
 from .in_threads import largest_first
 from .measure_openings import Measured, Reveal, measure_opening
 from .project_to_wall import PlanIndex, WallPoints, project_cells, wall_frame
-from .trace_rays import estimate_sensors, ray_sample, sort_stations, trace_rays
+from .trace_rays import estimate_sensors, ray_sample, sample_stride, sort_stations, trace_rays
 
 log = logging.getLogger(__name__)
 
@@ -278,7 +278,7 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
     return sorted(kept, key=lambda f: f.u0)
 
 
-def _sensors(points, rows, station, count, sensors, floor, settings, here=None):
+def _sensors(points, rows, station, count, sensors, floor, settings, here=None, weights=None):
     """Known sensor positions of ``count`` stations, with the unknown ones estimated from the points ``rows``
     of ``points`` (``None``: all of them; ``station`` is each point's station). Only the stations ``here``
     (``None``: all) are estimated; the others stay NaN."""
@@ -293,14 +293,14 @@ def _sensors(points, rows, station, count, sensors, floor, settings, here=None):
             log.info("%d station(s) stand on another storey: their sensors are not estimated here", away.sum())
         unknown &= ~away
     if unknown.any():
-        estimated = estimate_sensors(points, station, floor=floor, settings=settings, rows=rows)
+        estimated = estimate_sensors(points, station, floor=floor, settings=settings, rows=rows, weights=weights)
         fill = np.flatnonzero(unknown[:len(estimated)])
         out[fill] = estimated[fill]
         log.info("sensor positions of %d station(s) estimated from their points", len(fill))
     return out
 
 
-def _stations(points, low, high, station, sensors, floor, settings, here=None):
+def _stations(points, low, high, station, sensors, floor, settings, here=None, weights=None):
     """The sensors and the stations' points sorted around them (:func:`.sort_stations`).
 
     Unknown sensors of the stations ``here`` are estimated (:func:`_sensors`) from the points that are traced,
@@ -309,8 +309,9 @@ def _stations(points, low, high, station, sensors, floor, settings, here=None):
     """
     count = int(np.max(station)) + 1 if station is not None and len(station) else 1
     sample = ray_sample(points, station=station, settings=settings)
+    weights = None if weights is None else np.asarray(weights)[::sample_stride(len(points), settings)]
     sensors = _sensors(sample[0], _storey_rows(sample[0], low, high), sample[1], count, sensors, floor, settings,
-                       here)
+                       here, weights)
     return sensors, sort_stations(points, station=station, sensors=sensors, settings=settings, sample=sample)
 
 
@@ -335,7 +336,8 @@ def _storey_rows(points, low, high, *, slabs=(), band=0.0):
     return None if len(rows) == len(points) else rows
 
 
-def detect_openings(points, walls, storey, *, station=None, sensors=None, settings, first_ids=(1, 1), here=None):
+def detect_openings(points, walls, storey, *, station=None, sensors=None, settings, first_ids=(1, 1), here=None,
+                    weights=None):
     """The windows and doors of ``storey`` in ``walls``: an :class:`Openings`.
 
     Parameters
@@ -361,6 +363,10 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
         unknown sensors of the others are not estimated, nor their rays traced,
         here: their few points in this storey's heights do not locate them.
         ``None``: all of them.
+    weights : (n,) int, optional
+        How many points each of ``points`` stands for (a voxel centroid's
+        count: :attr:`~scan2bim.io.read_cloud.Cloud.counts`), for estimating
+        the sensors from the density of their points.
 
     Walls, and the stations tracing their rays, are handled ``threads`` at a time (the
     same results in the same order).
@@ -376,7 +382,8 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
         low, high = storey.floor - settings.face_outside, top + settings.face_outside
         # the sensors are estimated, and each station's points sorted around its sensor, in the pool while the
         # walls' points are taken, indexed and gathered in this thread
-        ahead = lambda: _stations(points, low, high, station, sensors, storey.floor, settings, here)  # noqa: E731
+        ahead = lambda: _stations(points, low, high, station, sensors, storey.floor, settings,  # noqa: E731
+                                  here, weights)
         known = pool.submit(ahead) if pool is not None else None
         # the rows of the walls' points (None: all of them), indexed without a copy
         wall_rows = _storey_rows(points, low, high, slabs=(storey.floor, storey.ceiling), band=settings.slab_band)

@@ -57,7 +57,7 @@ class WallRays:
     views: tuple = ()
 
 
-def estimate_sensors(points, station, *, floor, settings, rows=None):
+def estimate_sensors(points, station, *, floor, settings, rows=None, weights=None):
     """Sensor positions estimated from each station's points: ``(s, 3)`` float64.
 
     A scanner's rays converge above it, so its points on the ceiling are
@@ -65,6 +65,9 @@ def estimate_sensors(points, station, *, floor, settings, rows=None):
     height is ``sensor_height`` above ``floor``. ``station`` may be ``None``
     (one station). A station without points gets NaN. ``rows`` (optional,
     increasing) takes only those rows of ``points`` (and of ``station``), without copying them.
+    ``weights`` (optional, per point of ``points``) is how many points each stands for: the
+    voxels of a reduced cloud hold one centroid each, which evens out the density right above a
+    sensor, where its rays converge, unless each counts for the points it replaced.
 
     >>> import numpy as np
     >>> from scan2bim.openings.settings import OpeningSettings
@@ -92,18 +95,33 @@ def estimate_sensors(points, station, *, floor, settings, rows=None):
             mine = np.asarray(rows)[mine]
         z = points[mine, 2]                      # the heights first: only the top fifth is gathered whole
         high = np.flatnonzero(z >= np.quantile(z, 0.8))
-        top = points[high + a if isinstance(mine, slice) else mine[high]]
+        picked = high + a if isinstance(mine, slice) else mine[high]
+        top = points[picked]
+        weight = None if weights is None else np.asarray(weights, dtype=np.float64)[picked]
         ij = np.floor(top[:, :2] / settings.sensor_cell).astype(np.int64)
         base = np.array([ij[:, 0].min(), ij[:, 1].min()])
         ij -= base
         # the densest plan cell (the lowest (i, j) among equals), counted without sorting
         span = int(ij[:, 1].max()) + 1
-        best = int(np.argmax(np.bincount(ij[:, 0] * span + ij[:, 1])))
+        best = int(np.argmax(np.bincount(ij[:, 0] * span + ij[:, 1], weights=weight)))
         peak = (base + np.array(divmod(best, span)) + 0.5) * settings.sensor_cell
         close = np.hypot(*(top[:, :2] - peak).T) <= 2.0 * settings.sensor_cell
-        out[s, :2] = np.median(top[close, :2], axis=0)
+        out[s, :2] = [_median(top[close, k], None if weight is None else weight[close]) for k in (0, 1)]
         out[s, 2] = floor + settings.sensor_height
     return out
+
+
+def _median(values, weights):
+    """The median of ``values``, each counted ``weights`` times (``None``: once).
+
+    >>> _median(np.array([1.0, 2.0, 3.0]), np.array([1.0, 1.0, 5.0]))
+    3.0
+    """
+    if weights is None:
+        return float(np.median(values))
+    order = np.argsort(values)
+    cumulative = np.cumsum(weights[order])
+    return float(values[order][np.searchsorted(cumulative, 0.5 * cumulative[-1])])
 
 
 class _OnWalls:
@@ -168,10 +186,15 @@ class Stations:
     az: tuple
 
 
+def sample_stride(count, settings):
+    """Every how many points :func:`ray_sample` takes one, of ``count``: at most ``ray_points`` in all."""
+    return max(1, int(math.ceil(count / settings.ray_points)))
+
+
 def ray_sample(points, *, station, settings):
     """The even sample of at most ``ray_points`` of ``points`` that :func:`trace_rays` traces, and the
     station of each of its points: ``(pts, st)``."""
-    stride = max(1, int(math.ceil(len(points) / settings.ray_points)))
+    stride = sample_stride(len(points), settings)
     # every stride-th row: a strided slice copied, faster than gathering its rows
     pts = np.ascontiguousarray(points[::stride])
     st = np.zeros(len(pts), dtype=np.int64) if station is None else np.asarray(station)[::stride].astype(np.int64)

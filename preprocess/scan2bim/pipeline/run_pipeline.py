@@ -186,7 +186,7 @@ def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
                      opening_settings.cell)
         found = stages.run("detect_openings", storey.name, len(points), detect_openings, points, walls, storey,
                            station=cloud.station, sensors=sensors, settings=opening_settings,
-                           first_ids=(len(windows) + 1, len(doors) + 1), here=home == k,
+                           first_ids=(len(windows) + 1, len(doors) + 1), here=home == k, weights=cloud.counts,
                            count=lambda r: len(r.windows) + len(r.doors))
         windows.extend(found.windows)
         doors.extend(found.doors)

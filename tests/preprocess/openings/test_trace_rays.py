@@ -47,3 +47,27 @@ def test_rays_traced_with_the_stations_sorted_beforehand_are_the_same_as_without
     for a, b in zip(first, again):
         for name in ("u", "v", "shadow_u", "shadow_v", "entry_u", "entry_v"):
             assert np.array_equal(getattr(a, name), getattr(b, name))
+
+
+def _scanned_room(sensor, step_deg=0.2):
+    """A scanner's hits on a 5 x 4 m room's ceiling (2.6 m) and walls from ``sensor``, one ray per ``step_deg``."""
+    az, el = np.meshgrid(np.radians(np.arange(0.0, 360.0, step_deg)), np.radians(np.arange(5.0, 90.0, step_deg)))
+    d = np.column_stack([(np.cos(el) * np.cos(az)).ravel(), (np.cos(el) * np.sin(az)).ravel(), np.sin(el).ravel()])
+    with np.errstate(divide="ignore"):
+        reach = np.stack([(2.6 - sensor[2]) / d[:, 2],
+                          np.where(d[:, 0] > 0, (5.0 - sensor[0]) / d[:, 0], -sensor[0] / d[:, 0]),
+                          np.where(d[:, 1] > 0, (4.0 - sensor[1]) / d[:, 1], -sensor[1] / d[:, 1])])
+    return sensor + d * np.min(np.where(reach > 0, reach, np.inf), axis=0)[:, None]
+
+
+def test_a_sensor_near_a_wall_is_found_in_a_voxel_reduced_cloud_when_each_voxel_counts_its_points():
+    # reduced to one centroid per 1 cm voxel, the ceiling right above the sensor, where its rays converge, is
+    # one point per voxel over a metre round: the densest cell is anywhere there, unless each voxel counts
+    from scan2bim.io.reduce_voxels import VoxelSums
+    sensor = np.array([0.8, 1.6, 1.45])
+    sums = VoxelSums(0.01, budget=1 << 24)
+    sums.add(_scanned_room(sensor), 0)
+    points, _station, counts = sums.result(with_counts=True)
+    assert counts.sum() == len(_scanned_room(sensor))
+    found = estimate_sensors(points, None, floor=0.0, settings=OpeningSettings(), weights=counts)[0]
+    assert np.hypot(*(found[:2] - sensor[:2])) <= 0.02
