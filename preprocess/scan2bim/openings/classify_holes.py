@@ -1,6 +1,7 @@
 """What a measured hole is: a window, an open door, a closed door, or nothing.
 
-* A hole that rays passed through is an opening. It is a door when it reaches
+* A hole that rays passed through is an opening, at least ``min_width`` wide and ``min_height``
+  high (or able to reach that far, where an edge no station saw may lie farther out). It is a door when it reaches
   the floor and is at least ``door_min_height`` high (a French window reaching
   the floor counts as a door, in an exterior wall as anywhere); it is a window
   when it has a sill. A hole that reaches the floor but is too low for a door
@@ -37,7 +38,11 @@ def classify_hole(hole, measured, *, settings):
     """
     m = measured
     width, height = m.u1 - m.u0, m.v1 - m.v0
-    if width < settings.min_width or height < settings.min_height or width > settings.max_width:
+    # an edge no station saw may lie as far out as the wall's faces resume: a hole narrower than an opening
+    # is one only if it can reach that wide (its rays say an opening is there; its size is flagged)
+    reach = dict(m.limits)
+    widest, tallest = reach.get("u1", m.u1) - reach.get("u0", m.u0), reach.get("v1", m.v1) - reach.get("v0", m.v0)
+    if widest < settings.min_width or tallest < settings.min_height or width > settings.max_width:
         return None
     reaches_floor = m.v0 <= settings.door_max_sill
     if hole.kind == RECESS:
