@@ -65,7 +65,7 @@ def adapt_settings(settings, spacing):
 
     >>> s = adapt_settings(WallSettings(), 0.036)
     >>> round(s.voxel_size, 3), s.min_column_bins, round(s.direction_separation, 1)
-    (0.048, 2, 17.3)
+    (0.048, 2, 10.4)
     >>> round(s.direction_tolerance, 1), round(s.surface_band, 3)
     (19.2, 0.192)
     >>> adapt_settings(WallSettings(), 0.01) == WallSettings()

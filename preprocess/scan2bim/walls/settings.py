@@ -79,7 +79,7 @@ class WallSettings:
     min_linearity: float = setting(0.8, "Cells whose neighbourhood is less elongated than this "
                                    "(1 - minor/major eigenvalue) are not on a flat face.", low=0.0, high=1.0)
     angle_bin: float = setting(0.5, "Bin (degrees) of the histogram of normal directions.", low=0.05, high=5.0)
-    direction_separation: float = setting(3.0, "Two dominant directions are at least this many degrees apart; "
+    direction_separation: float = setting(1.8, "Two dominant directions are at least this many degrees apart; "
                                           "walls closer in angle than this are taken as parallel.",
                                           low=0.2, high=45.0)
     direction_tolerance: float = setting(8.0, "A cell belongs to a dominant direction when its normal is "
