@@ -141,12 +141,29 @@ def tile_las(source, target, *, points, chunk=2_000_000):
     return written
 
 
+def _simulated_here(folder, seed):
+    """Whether ``folder`` holds the large preset of ``seed`` as this simulator makes it: its truth's manifest
+    records the same command and simulator settings (a folder from before a simulator change is made again)."""
+    import dataclasses
+    import json
+
+    from ..simulate.settings import SimulateSettings
+
+    try:
+        manifest = json.loads((folder / "truth" / "manifest.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return False
+    return ((folder / "cloud.laz").is_file()
+            and manifest.get("tool", {}).get("command") == "scan2bim simulate --preset large --seed %d" % seed
+            and manifest.get("settings", {}).get("simulate") == dataclasses.asdict(SimulateSettings()))
+
+
 def run(args):
     work = args.workdir
     work.mkdir(parents=True, exist_ok=True)
     large = work / "large"
     cloud = large / "cloud.laz"
-    if not cloud.is_file():
+    if not _simulated_here(large, args.seed):
         print("simulating the large preset (seed %d) into %s ..." % (args.seed, large), flush=True)
         subprocess.run(_scan2bim("simulate", "--preset", "large", "--seed", args.seed, "-o", large), check=True)
     n = _points_in(cloud)
@@ -172,7 +189,8 @@ def run(args):
     if args.skip_tiled:
         return 0
     tiled = work / "tiled.las"
-    if not tiled.is_file() or _points_in(tiled) != int(args.points) or _tiled_by(tiled) != TILED_BY:
+    if (not tiled.is_file() or _points_in(tiled) != int(args.points) or _tiled_by(tiled) != TILED_BY
+            or tiled.stat().st_mtime < cloud.stat().st_mtime):     # tiled from an older large scan
         print("writing %d points to %s in chunks ..." % (int(args.points), tiled), flush=True)
         tile_las(cloud, tiled, points=args.points)
     m = _points_in(tiled)

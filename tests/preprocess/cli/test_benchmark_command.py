@@ -48,3 +48,24 @@ def test_the_stage_times_are_read_back_from_the_table_a_run_prints_summed_over_l
     print_profile(result, 5.5, file=table)
     seconds = stage_seconds(table.getvalue())
     assert seconds == pytest.approx({"read": 3.25, "detect_openings": 1.25, "clean_storey": 1.0})
+
+
+def test_a_large_scan_simulated_before_a_simulator_change_is_simulated_again(tmp_path):
+    import dataclasses
+    import json
+
+    from scan2bim.cli.benchmark_command import _simulated_here
+    from scan2bim.simulate.settings import SimulateSettings
+
+    folder = tmp_path / "large"
+    (folder / "truth").mkdir(parents=True)
+    (folder / "cloud.laz").write_bytes(b"")
+    settings = dataclasses.asdict(SimulateSettings())
+    manifest = {"tool": {"command": "scan2bim simulate --preset large --seed 1"}, "settings": {"simulate": settings}}
+    (folder / "truth" / "manifest.json").write_text(json.dumps(manifest))
+    assert _simulated_here(folder, 1) and not _simulated_here(folder, 2)
+    older = dict(settings)
+    older.pop("station_spacing")            # a setting the simulator did not have then
+    manifest["settings"]["simulate"] = older
+    (folder / "truth" / "manifest.json").write_text(json.dumps(manifest))
+    assert not _simulated_here(folder, 1)
