@@ -271,9 +271,25 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
         found = [f for f in found if all(f is not o for o in over)]
         found.append(_Found(frame, DOOR, "open", hidden.u0, hidden.u1, 0.0, hidden.v1, 0, hidden.swing,
                             float("nan"), float("nan"), hidden.unseen))
+    return _apart(found)
+
+
+def _apart(found):
+    """``found`` without overlaps along the wall, sorted along it: of two that overlap, the larger is the
+    opening and the smaller a part of it, whose sill or head stands in where the larger's went unseen (a
+    shadow split the opening, and each part saw other edges)."""
     kept = []
     for f in sorted(found, key=lambda f: -(f.u1 - f.u0) * (f.v1 - f.v0)):
-        if all(f.u1 <= k.u0 or f.u0 >= k.u1 for k in kept):
+        over = [i for i, k in enumerate(kept) if not (f.u1 <= k.u0 or f.u0 >= k.u1)]
+        for i in over:
+            k = kept[i]
+            took = {e: getattr(f, e) for e in ("v0", "v1") if k.kind == f.kind and e in k.unseen and e not in f.unseen}
+            if took:
+                log.info("wall %s: the %s at %.2f-%.2f m takes its %s from the part of it at %.2f-%.2f m",
+                         k.frame.wall_id, k.kind, k.u0, k.u1, " and ".join(EDGE_NAMES[e] for e in took), f.u0, f.u1)
+                kept[i] = replace(k, **took, unseen=tuple(e for e in k.unseen if e not in took),
+                                  limits=tuple(x for x in k.limits if x[0] not in took))
+        if not over:
             kept.append(f)
     return sorted(kept, key=lambda f: f.u0)
 

@@ -287,3 +287,18 @@ def test_the_warning_for_a_jamb_no_station_saw_says_how_far_the_window_can_reach
     scale = (SENSOR[1] - HALF) / (SENSOR[1] - 0.5)
     assert reach == pytest.approx(SENSOR[0] + (3.4 - SENSOR[0]) * scale, abs=0.05)
     assert hidden.position[0] + hidden.width / 2.0 <= 2.4 + 0.03 < reach
+
+
+def test_a_window_split_by_a_shadow_takes_the_sill_and_head_its_seen_part_showed():
+    # a door leaf's shadow split a window: measured from one side across the shadow to the far reveal, its
+    # sill and head went unseen (the shadow's rows); the part beyond the shadow saw them
+    from scan2bim.openings.detect_openings import _apart, _Found
+    from scan2bim.openings.project_to_wall import wall_frame
+    frame = wall_frame(host_wall(exterior=True), floor=0.0)
+    whole = _Found(frame, "window", None, 2.13, 2.92, 0.68, 2.28, 40, None, 0.4, 0.0, unseen=("v0", "v1"),
+                   limits=(("v0", 0.5), ("v1", 2.4)))
+    part = _Found(frame, "window", None, 2.56, 2.925, 0.662, 1.880, 600, None, 0.4, 0.0, unseen=("u0",),
+                  limits=(("u0", 2.12),))
+    (one,) = _apart([part, whole])
+    assert (one.u0, one.u1, one.v0, one.v1) == (2.13, 2.92, 0.662, 1.880)
+    assert one.unseen == () and one.limits == ()
