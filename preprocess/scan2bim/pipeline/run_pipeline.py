@@ -175,10 +175,11 @@ def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
     # --- openings (issue 5, scan2bim.openings) plug in here: -------------------------------------
     from ..openings.detect_openings import detect_openings
     from ..openings.station_storeys import station_storeys
+    from ..openings.trace_rays import sample_stride
     windows, doors = [], []
     # each station's sensor, where the file does not give it, is estimated on the storey it stands on only
-    every = max(1, -(-len(points) // settings.get("openings").ray_points))
-    home = station_storeys(points, levels, station=cloud.station, every=every)
+    home = station_storeys(points, levels, station=cloud.station,
+                           every=sample_stride(len(points), settings.get("openings")))
     for k, (storey, spacing) in enumerate(zip(levels, spacings)):
         opening_settings = adapt_opening_settings(settings.get("openings"), spacing)
         if opening_settings != settings.get("openings"):

@@ -102,8 +102,8 @@ class _Outline:
     def __init__(self, room_poly):
         self.room = room_poly.buffer(1e-6)
         self.convex = room_poly.convex_hull.area - room_poly.area <= 1e-6 * room_poly.area
-        ring = room_poly.buffer(-_OUTLINE_INSET).exterior if not room_poly.buffer(-_OUTLINE_INSET).is_empty \
-            else room_poly.exterior
+        inset = room_poly.buffer(-_OUTLINE_INSET)
+        ring = room_poly.exterior if inset.is_empty or inset.geom_type != "Polygon" else inset.exterior
         along = np.arange(0.0, ring.length, _OUTLINE_STEP)
         self.points = shapely.get_coordinates(shapely.line_interpolate_point(ring, along))
         shapely.prepare(self.room)
