@@ -283,7 +283,8 @@ def _apart(found):
         over = [i for i, k in enumerate(kept) if not (f.u1 <= k.u0 or f.u0 >= k.u1)]
         for i in over:
             k = kept[i]
-            took = {e: getattr(f, e) for e in ("v0", "v1") if k.kind == f.kind and e in k.unseen and e not in f.unseen}
+            took = {e: getattr(f, e) for e in ("v0", "v1")
+                    if e in _edges(k) and k.kind == f.kind and e in k.unseen and e not in f.unseen}
             if took:
                 log.info("wall %s: the %s at %.2f-%.2f m takes its %s from the part of it at %.2f-%.2f m",
                          k.frame.wall_id, k.kind, k.u0, k.u1, " and ".join(EDGE_NAMES[e] for e in took), f.u0, f.u1)
