@@ -177,9 +177,10 @@ def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
     from ..openings.station_storeys import station_storeys
     from ..openings.trace_rays import sample_stride
     windows, doors = [], []
-    # each station's sensor, where the file does not give it, is estimated on the storey it stands on only
-    home = station_storeys(points, levels, station=cloud.station,
-                           every=sample_stride(len(points), settings.get("openings")))
+    # each station's sensor, where the file does not give it, is estimated on the storey it stands on only (a
+    # cloud without stations is taken as one on every storey: its points may come from several scanners)
+    home = None if cloud.station is None else station_storeys(
+        points, levels, station=cloud.station, every=sample_stride(len(points), settings.get("openings")))
     for k, (storey, spacing) in enumerate(zip(levels, spacings)):
         opening_settings = adapt_opening_settings(settings.get("openings"), spacing)
         if opening_settings != settings.get("openings"):
@@ -187,7 +188,8 @@ def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
                      opening_settings.cell)
         found = stages.run("detect_openings", storey.name, len(points), detect_openings, points, walls, storey,
                            station=cloud.station, sensors=sensors, settings=opening_settings,
-                           first_ids=(len(windows) + 1, len(doors) + 1), here=home == k, weights=cloud.counts,
+                           first_ids=(len(windows) + 1, len(doors) + 1), here=None if home is None else home == k,
+                           weights=cloud.counts,
                            count=lambda r: len(r.windows) + len(r.doors))
         windows.extend(found.windows)
         doors.extend(found.doors)

@@ -75,3 +75,18 @@ def test_the_sample_scan_tilted_by_a_degree_and_a_half_gives_the_same_walls_once
     scores = evaluate_handoffs(truth, result.handoff)
     assert scores.walls.completeness > 0.97 and scores.walls.correctness > 0.97
     assert scores.levels.floor_max_error < 0.03
+
+
+def test_a_two_storey_cloud_without_stations_has_its_openings_found_on_both_storeys(tmp_path):
+    # no station per point (a text file): the cloud counts as one station, on every storey, not only on the
+    # storey that holds most of its points
+    from scan2bim.io.write_cloud import write_cloud
+    from scan2bim.simulate.settings import SimulateSettings
+    from scan2bim.simulate.simulate_scan import simulate_scan
+
+    scan = simulate_scan("twostorey", seed=1, settings=SimulateSettings(resolution_factor=1.5))
+    path = tmp_path / "cloud.xyz"
+    write_cloud(path, scan.points)
+    handoff = run_pipeline([path], settings=load_settings(None), progress=False).handoff
+    levels = {o.level for o in handoff.windows}
+    assert levels == {lv.name for lv in handoff.manifest.levels} and len(levels) == 2
