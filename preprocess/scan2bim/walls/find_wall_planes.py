@@ -11,7 +11,7 @@ own still belongs to the face it continues past a door (the rest of a wall
 between a door and the junction): the door's lintel bridges the gap.
 """
 import logging
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy import ndimage
@@ -179,8 +179,59 @@ def find_wall_planes(columns, *, ceiling, settings=WallSettings()):
     if refined != directions:
         directions = refined
         faces = _faces_of(tall, angle, flat, directions, min_cells, s)
+    faces = _over_doorways(faces, tall, s)
     log.debug("%d directions, %d faces", len(directions), len(faces))
     return WallFaces(directions, tuple(faces))
+
+
+def _over_doorways(faces, cols, s):
+    """``faces``, each end that its line's lintel carries on to another face moved there.
+
+    Beside a door near a junction the wall may be a stub a few decimetres long,
+    seen only as a few columns at a grazing angle: too few cells for a face, so
+    the face stops at the door's jamb and the wall short of its junction. Over
+    the door and the stub, columns reaching the ceiling run on along the face's
+    line. Where they do so without a gap longer than ``max_face_gap``, for at
+    most ``max_door_gap``, covering ``min_top_coverage`` of the way, up to a
+    column within ``max_face_gap`` of a face of another direction, the face runs
+    on to that column; the wall stage then snaps its end onto the junction. An
+    end already at another face is left as it is.
+    """
+    lintels, out = {}, []
+    for f in faces:
+        if f.direction not in lintels:
+            lintels[f.direction] = _lintels(cols, f.normal, f.along, s)
+        on_line = lintels[f.direction](f.offset)
+        ends = {}
+        others = [g for g in faces if g.direction != f.direction]
+        for end, sign in (("t1", 1.0), ("t0", -1.0)):
+            edge = getattr(f, end)
+            if any(_near_face(g, f.point(edge), s.max_face_gap) for g in others):
+                continue            # it ends at a junction already
+            ahead = np.sort((on_line[(on_line - edge) * sign > 0] - edge) * sign)
+            gaps = np.diff(np.r_[0.0, ahead])
+            run = ahead[:np.argmax(gaps > s.max_face_gap)] if (gaps > s.max_face_gap).any() else ahead
+            run = run[run <= s.max_door_gap]
+            # the first of the run's columns within max_face_gap of another face: the junction is reached
+            # (the wall stage snaps the end onto it)
+            at = [r for r in run if any(_near_face(g, f.point(edge + sign * r), s.max_face_gap) for g in others)]
+            if not at or at[0] < s.coverage_step:
+                continue
+            lo, hi = sorted((edge, edge + sign * at[0]))
+            if _bridged(lo, hi, on_line, s):
+                ends[end] = edge + sign * float(at[0])
+        if ends:
+            log.debug("face at offset %.3f runs on over a doorway to %s", f.offset, ends)
+            f = replace(f, **ends)
+        out.append(f)
+    return out
+
+
+def _near_face(face, point, reach):
+    """Whether ``point`` lies within ``reach`` of ``face``'s segment."""
+    t = float(point @ face.along)
+    off = abs(float(point @ face.normal) - face.offset)
+    return off <= reach and face.t0 - reach <= t <= face.t1 + reach
 
 
 def _faces_of(tall, angle, flat, directions, min_cells, s):

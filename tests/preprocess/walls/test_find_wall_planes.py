@@ -77,3 +77,28 @@ def test_a_wall_a_degree_off_two_long_walls_is_found_along_its_whole_length():
     assert len(wf.directions) == 1
     (inner,) = [f for f in wf.faces if 1.5 < abs(f.offset) < 3.5]
     assert inner.length == pytest.approx(6.4, abs=0.05)
+
+
+def _wall_ending_in_a_doorway(junction):
+    """Face y = 0 from x 0 to 2.5, then a door to 3.4 under a lintel (2.1 m up to the ceiling) and a stub to
+    3.7, all seen beyond 2.5 at a grazing angle: scan columns 0.12 m apart, too far apart for their normals;
+    with ``junction``, a wall's face x = 3.7 across the end."""
+    rng = np.random.default_rng(5)
+    x, z = np.meshgrid(np.r_[np.arange(0.005, 2.5, 0.01), np.arange(2.56, 3.7, 0.12)], np.arange(0.05, 2.7, 0.02))
+    x, z = x.ravel(), z.ravel()
+    keep = (x < 2.5) | (z > 2.1) | (x > 3.4)
+    parts = [np.c_[x[keep], rng.normal(0, 0.002, keep.sum()), z[keep]]]
+    if junction:
+        y, zz = np.meshgrid(np.arange(0.05, 4.0, 0.01), np.arange(0.05, 2.7, 0.02))
+        parts.append(np.c_[np.full(y.size, 3.7) + rng.normal(0, 0.002, y.size), y.ravel(), zz.ravel()])
+    return np.vstack(parts)
+
+
+@pytest.mark.parametrize("junction, end", [(True, (3.35, 3.7)), (False, (2.45, 2.6))])
+def test_a_wall_ending_in_a_doorway_runs_on_under_the_lintel_only_to_a_junction(junction, end):
+    from scan2bim.walls.clean_storey import voxel_columns
+    cols = voxel_columns(_wall_ending_in_a_doorway(junction), voxel_size=0.02, z_bin=0.1, reach_z=2.65)
+    (face,) = [f for f in find_wall_planes(cols, ceiling=2.7).faces if abs(f.along[0]) > 0.9]
+    xs = sorted(face.point(np.array([face.t0, face.t1]))[:, 0])
+    # with a junction, it runs on to within max_face_gap (0.3 m) of it, where the wall stage snaps it on
+    assert xs[0] == pytest.approx(0.0, abs=0.05) and end[0] <= xs[1] <= end[1]
