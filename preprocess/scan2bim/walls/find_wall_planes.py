@@ -197,27 +197,29 @@ def _over_doorways(faces, cols, s):
     on to that column; the wall stage then snaps its end onto the junction. An
     end already at another face is left as it is.
     """
+    if not faces:
+        return []
+    lines = _Lines(faces, s.max_face_gap)
     lintels, out = {}, []
     for f in faces:
         if f.direction not in lintels:
             lintels[f.direction] = _lintels(cols, f.normal, f.along, s)
         on_line = lintels[f.direction](f.offset)
         ends = {}
-        others = [g for g in faces if g.direction != f.direction]
         for end, sign in (("t1", 1.0), ("t0", -1.0)):
             edge = getattr(f, end)
-            if any(_near_face(g, f.point(edge), s.max_face_gap) for g in others):
-                continue            # it ends at a junction already
             ahead = np.sort((on_line[(on_line - edge) * sign > 0] - edge) * sign)
             gaps = np.diff(np.r_[0.0, ahead])
             run = ahead[:np.argmax(gaps > s.max_face_gap)] if (gaps > s.max_face_gap).any() else ahead
             run = run[run <= s.max_door_gap]
+            if not len(run) or lines.near(f.point(np.array([edge])), f.direction)[0]:
+                continue            # no lintel runs on, or it ends at a junction already
             # the first of the run's columns within max_face_gap of another face: the junction is reached
             # (the wall stage snaps the end onto it)
-            at = [r for r in run if any(_near_face(g, f.point(edge + sign * r), s.max_face_gap) for g in others)]
-            if not at or at[0] < s.coverage_step:
+            at = run[lines.near(f.point(edge + sign * run), f.direction)]
+            if not len(at) or at[0] < s.coverage_step:
                 continue
-            lo, hi = sorted((edge, edge + sign * at[0]))
+            lo, hi = sorted((edge, edge + sign * float(at[0])))
             if _bridged(lo, hi, on_line, s):
                 ends[end] = edge + sign * float(at[0])
         if ends:
@@ -227,11 +229,24 @@ def _over_doorways(faces, cols, s):
     return out
 
 
-def _near_face(face, point, reach):
-    """Whether ``point`` lies within ``reach`` of ``face``'s segment."""
-    t = float(point @ face.along)
-    off = abs(float(point @ face.normal) - face.offset)
-    return off <= reach and face.t0 - reach <= t <= face.t1 + reach
+class _Lines:
+    """The faces' lines, to ask which points lie within ``reach`` of a face of another direction."""
+
+    def __init__(self, faces, reach):
+        self.normals = np.array([f.normal for f in faces])
+        self.alongs = np.array([f.along for f in faces])
+        self.offsets = np.array([f.offset for f in faces])
+        self.t0 = np.array([f.t0 for f in faces]) - reach
+        self.t1 = np.array([f.t1 for f in faces]) + reach
+        self.directions = np.array([f.direction for f in faces])
+        self.reach = reach
+
+    def near(self, points, direction):
+        """Per point of ``points`` ``(m, 2)``: whether it lies within reach of a face not along ``direction``."""
+        other = self.directions != direction
+        off = np.abs(points @ self.normals[other].T - self.offsets[other])
+        t = points @ self.alongs[other].T
+        return ((off <= self.reach) & (t >= self.t0[other]) & (t <= self.t1[other])).any(axis=1)
 
 
 def _faces_of(tall, angle, flat, directions, min_cells, s):
