@@ -305,7 +305,10 @@ def _sensors(points, rows, station, count, sensors, floor, settings, here=None, 
         out[:len(known)] = known
     unknown = ~np.isfinite(out).all(axis=1)
     if here is not None:
-        away = unknown & ~np.resize(np.asarray(here, dtype=bool), count)
+        standing = np.zeros(count, dtype=bool)       # a station ``here`` does not name is not here
+        given = np.asarray(here, dtype=bool)[:count]
+        standing[:len(given)] = given
+        away = unknown & ~standing
         if away.any():
             log.info("%d station(s) stand on another storey: their sensors are not estimated here", away.sum())
         unknown &= ~away

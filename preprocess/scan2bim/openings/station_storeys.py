@@ -29,7 +29,8 @@ def station_storeys(points, storeys, *, station, every):
     """
     z = np.asarray(points)[::every, 2]
     st = np.zeros(len(z), dtype=np.int64) if station is None else np.asarray(station)[::every].astype(np.int64)
-    count = int(st.max()) + 1 if len(st) else 0
+    # every station gets a row, also one with no point in the sample
+    count = (1 if station is None else int(np.max(station)) + 1) if len(z) else 0
     tally = np.zeros((count, len(storeys)), dtype=np.int64)
     for k, storey in enumerate(storeys):
         on = (z >= storey.floor) & (z <= storey.ceiling)
