@@ -32,10 +32,11 @@ def adapt_opening_settings(settings, spacing):
       face's own noise grow too; an opening's foot is known to a coarser cell,
       so ``door_max_sill`` grows too (never to ``door_suspect_sill``);
     * an empty cell of a sparse face may just be unscanned, so a hole runs on
-      beyond its opening into cells furniture or a grazing view left empty: the
-      edges are looked for around the cells rays passed through
-      (``edges_from`` "rays"); they are known to a cell each, so an opening
-      ``max_width`` wide may measure up to two cells wider;
+      beyond its opening into cells furniture or a grazing view left empty: at
+      ``f`` of ``sparse_edges_scale`` or more the edges are looked for around
+      the cells rays passed through (``edges_from`` "rays"); they are known to
+      a cell each, so an opening ``max_width`` wide may measure up to two cells
+      wider;
     * counts of points on an area fall with ``f²`` (``min_face_points``,
       ``min_leaf_points``), counts along a line with ``f`` (``min_edge_points``,
       the rows of an edge). A reveal's count falls with ``f`` only: a handful
@@ -51,6 +52,8 @@ def adapt_opening_settings(settings, spacing):
     (0.08, 0.03, 6, 50, 'rays')
     >>> round(adapt_opening_settings(OpeningSettings(), 0.045).cell, 3)     # min_width / min_width_cells
     0.1
+    >>> adapt_opening_settings(OpeningSettings(), 0.016).edges_from          # hardly sparser than the reference
+    'hole'
     >>> adapt_opening_settings(OpeningSettings(), 0.01) == OpeningSettings()
     True
     >>> off = OpeningSettings(adapt_to_spacing=False)
@@ -74,7 +77,7 @@ def adapt_opening_settings(settings, spacing):
         seed_gap=s.seed_gap * f, face_inside=s.face_inside * f, face_outside=s.face_outside * f,
         face_search=s.face_search * f, beyond_margin=s.beyond_margin * f, shadow_gap=s.shadow_gap * f,
         entry_depth=s.entry_depth * f, door_max_sill=min(s.door_max_sill * f, s.door_suspect_sill),
-        edges_from="rays",
+        edges_from="rays" if f >= s.sparse_edges_scale else s.edges_from,
         min_face_points=area(s.min_face_points), min_reveal_points=line(s.min_reveal_points),
         min_leaf_points=area(s.min_leaf_points), min_edge_points=line(s.min_edge_points),
         min_through_rays=line(s.min_through_rays))

@@ -176,6 +176,10 @@ class OpeningSettings:
     min_width_cells: int = setting(4, "A sparse scan's face cells grow with its spacing, but the narrowest "
                                    "opening (min_width) still spans at least this many (gaps of two cells are "
                                    "closed as sparse scanning).", low=3, high=100)
+    sparse_edges_scale: float = setting(1.5, "A scan at least this many times sparser than reference_spacing has "
+                                        "its openings' edges looked for around the cells rays passed through "
+                                        "(edges_from \"rays\"); a scan nearer the reference keeps edges_from "
+                                        "(its empty cells are open, as a dense scan's).", low=1.0, high=20.0)
     min_adapt_count: int = setting(3, "Point and ray counts scaled down for a sparse scan keep at least this "
                                    "many (fewer measure nothing).", low=1, high=100)
     min_niche: float = setting(0.4, "A patch of points inside a wall's thickness, above the floor and without "

@@ -2,6 +2,7 @@
 import numpy as np
 
 from scan2bim.handoff.model import Wall
+from scan2bim.openings.adapt_openings import adapt_opening_settings
 from scan2bim.openings.find_holes import THROUGH, Hole
 from scan2bim.openings.measure_openings import measure_opening
 from scan2bim.openings.project_to_wall import WallPoints, wall_frame
@@ -117,3 +118,13 @@ def test_a_reveal_with_rays_through_the_wall_beyond_it_is_another_opening_s_and_
     near, hole, rays = _window_with_a_shadowed_end(2.3, rays_beyond=True)
     m = measure_opening(near, FRAME, hole, rays, settings=OpeningSettings())
     assert "u1" in m.unseen and m.u1 < 2.0
+
+
+def test_a_scan_barely_sparser_than_the_reference_still_measures_a_jamb_on_its_reveal_beyond_the_rays():
+    # 0.2 % sparser than reference_spacing: the settings scale by 1.002, and the edges are still looked for
+    # around the hole, as on a dense scan (before, any spacing above the reference switched to edges_from "rays"
+    # and left the jamb at where the rays stopped, 0.6 m short)
+    settings = adapt_opening_settings(OpeningSettings(), 1.002 * OpeningSettings().reference_spacing)
+    near, hole, rays = _window_with_a_shadowed_end(2.3)
+    m = measure_opening(near, FRAME, hole, rays, settings=settings)
+    assert abs(m.u1 - 2.3) <= 0.01 and "u1" not in m.unseen
