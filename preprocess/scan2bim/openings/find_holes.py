@@ -71,7 +71,7 @@ class Hole:
 
 def face_masks(near, frame, *, settings):
     """Boolean masks of ``near``'s points on the left face, on the right face, and inside the thickness."""
-    return _on_faces(near, frame, settings) + (_inside(near, frame, settings),)
+    return _on_faces(near, frame, settings) + (inside_thickness(near.n, frame, settings=settings),)
 
 
 def _on_faces(near, frame, settings):
@@ -82,9 +82,10 @@ def _on_faces(near, frame, settings):
     return on(depth_left), on(depth_right)
 
 
-def _inside(near, frame, settings):
-    """Whether each of ``near``'s points lies inside the wall's thickness, ``reveal_margin`` behind both faces."""
-    return np.abs(near.n) < frame.half - settings.reveal_margin
+def inside_thickness(n, frame, *, settings):
+    """Whether each offset ``n`` (from the centre-line) lies inside the wall's thickness, ``reveal_margin``
+    behind both faces."""
+    return np.abs(n) < frame.half - settings.reveal_margin
 
 
 def face_points(near, frame, *, settings):
@@ -187,7 +188,7 @@ def _niche(near, frame, through, shape, settings):
     size = int(math.ceil((settings.min_niche / settings.cell - 1.0) / 2.0))      # 2 size + 1 cells: min_niche
     if size <= 0:
         return np.zeros(shape, dtype=bool)
-    inner = _inside(near, frame, settings) & (near.v > settings.door_max_sill)
+    inner = inside_thickness(near.n, frame, settings=settings) & (near.v > settings.door_max_sill)
     n = near.n[inner]
     k = _cell_keys(near.u[inner], near.v[inner], shape, settings.cell)
     low, high = np.full(shape[0] * shape[1], np.inf), np.full(shape[0] * shape[1], -np.inf)

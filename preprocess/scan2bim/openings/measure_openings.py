@@ -26,7 +26,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .find_holes import THROUGH, face_masks
+from .find_holes import THROUGH, face_masks, inside_thickness
 from .project_to_wall import WallPoints
 
 log = logging.getLogger(__name__)
@@ -230,7 +230,7 @@ def _far_jamb(near, frame, key, got, reach, rays, settings):
     lo, hi = sorted((got[key] - sign * c, reach + sign * 2.0 * c))
     pick = (near.u >= lo) & (near.u <= hi) & (near.v >= got["v0"] + c) & (near.v <= got["v1"] - c)
     u, n = near.u[pick], near.n[pick]
-    inner = face_masks(WallPoints(u, n, near.v[pick], near.rows[pick]), frame, settings=settings)[2]
+    inner = inside_thickness(n, frame, settings=settings)
     u, n = u[inner], n[inner]
     if len(u) < settings.min_reveal_points:
         return None
