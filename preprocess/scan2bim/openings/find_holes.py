@@ -267,26 +267,31 @@ def _bound(free, visible, cell):
             (j0 - _run(cols[:, :j0][:, ::-1])) * cell, (j1 + _run(cols[:, j1:])) * cell)
 
 
-def find_holes(near, rays, frame, *, settings, faces=None):
-    """The candidate openings of one wall: a tuple of :class:`Hole`, ordered along the wall.
+@dataclass(frozen=True)
+class FaceRasters:
+    """One wall's face cells (``cell`` m, u by v), shared by :func:`find_holes` and
+    :func:`~.find_hidden_faces.find_hidden_faces`: points on either face (``solid``, sparse gaps
+    closed), rays through the wall's plane (``through``), rays into its thickness (``entries``),
+    cells in a shadow without rays (``hidden``) and a niche's cells (``niche``)."""
 
-    Parameters
-    ----------
-    near : WallPoints
-        The points near the wall (:func:`~.project_to_wall.project_to_wall`).
-    rays : WallRays
-        Where rays passed through the wall's plane, and the shadows in front of it
-        (:func:`~.trace_rays.trace_rays`).
-    frame : WallFrame
-    faces : (u, v) arrays, optional
-        :func:`face_points` of ``near``, if already computed.
+    cell: float
+    solid: np.ndarray
+    through: np.ndarray
+    entries: np.ndarray
+    hidden: np.ndarray
+    niche: np.ndarray
 
-    A wall without points gives no holes.
-    """
+    @property
+    def open_cells(self):
+        """Cells no face shows, outside niches: where a hole may be."""
+        return ~self.solid & ~self.niche
+
+
+def face_rasters(near, rays, frame, *, settings, faces=None):
+    """The :class:`FaceRasters` of ``frame``'s wall from its points ``near`` and ``rays``
+    (``faces``: :func:`face_points` of ``near``, if already computed)."""
     cell = settings.cell
     shape = (max(1, int(math.ceil(frame.length / cell))), max(1, int(math.ceil(frame.height / cell))))
-    if len(near.u) == 0:
-        return ()
     fu, fv = face_points(near, frame, settings=settings) if faces is None else faces
     counts = cell_counts(fu, fv, shape, cell)
     solid = _close_sparse(counts > 0, counts, settings)
@@ -300,8 +305,33 @@ def find_holes(near, rays, frame, *, settings, faces=None):
     inside = (su >= 0) & (su <= frame.length) & (sv >= 0) & (sv <= frame.height)
     shadows = cell_counts(su[inside], sv[inside], shape, cell)
     hidden = _close_sparse(shadows > 0, shadows, settings) & (through == 0) & (entries == 0)
-    niche = _niche(near, frame, through, shape, settings)
-    open_cells = ~solid & ~niche
+    return FaceRasters(cell, solid, through, entries, hidden, _niche(near, frame, through, shape, settings))
+
+
+def find_holes(near, rays, frame, *, settings, faces=None, rasters=None):
+    """The candidate openings of one wall: a tuple of :class:`Hole`, ordered along the wall.
+
+    Parameters
+    ----------
+    near : WallPoints
+        The points near the wall (:func:`~.project_to_wall.project_to_wall`).
+    rays : WallRays
+        Where rays passed through the wall's plane, and the shadows in front of it
+        (:func:`~.trace_rays.trace_rays`).
+    frame : WallFrame
+    faces : (u, v) arrays, optional
+        :func:`face_points` of ``near``, if already computed.
+    rasters : FaceRasters, optional
+        :func:`face_rasters` of the wall, if already computed.
+
+    A wall without points gives no holes.
+    """
+    if len(near.u) == 0:
+        return ()
+    r = face_rasters(near, rays, frame, settings=settings, faces=faces) if rasters is None else rasters
+    cell, shape = settings.cell, r.solid.shape
+    through, entries, niche, open_cells = r.through, r.entries.copy(), r.niche, r.open_cells
+    hidden = r.hidden.copy()
     holes = []
     grow = int(math.ceil(settings.seed_gap / cell))
     if niche.any():
