@@ -38,7 +38,8 @@ from .classify_holes import classify_hole
 from .door_swing import door_swing
 from .find_closed_doors import find_closed_doors
 from .find_hidden_doors import find_hidden_doors
-from .find_holes import THROUGH, face_points, find_holes
+from .find_hidden_faces import find_hidden_faces
+from .find_holes import THROUGH, face_points, face_rasters, find_holes
 from .fit_faces import fit_faces
 from .in_threads import largest_first
 from .measure_openings import Measured, Reveal, measure_opening
@@ -50,7 +51,9 @@ log = logging.getLogger(__name__)
 
 @dataclass(frozen=True)
 class Openings:
-    """The stage's result: windows and doors (tuples of Opening), wall pairs to merge, reveals.
+    """The stage's result: windows and doors (tuples of Opening), wall pairs to merge, reveals, and the
+    patches of wall face no station saw (``hidden``: ``(wall_id, u0, u1, v0, v1)``, m along the wall and
+    above its floor, where an opening may hide: :mod:`.find_hidden_faces`).
 
     It unpacks as ``windows, doors = detect_openings(...)``.
     """
@@ -59,6 +62,7 @@ class Openings:
     doors: tuple
     merge: tuple
     reveals: tuple
+    hidden: tuple = ()
 
     def __iter__(self):
         return iter((self.windows, self.doors))
@@ -107,6 +111,26 @@ def _reach(found):
     ("" if not known)."""
     parts = [REACH[k] % value for k, value in found.limits if k in _edges(found)]
     return ": %s, where the wall's faces resume" % ", ".join(parts) if parts else ""
+
+
+#: hidden patches the warning names; the others are counted (all are logged at INFO)
+WARN_HIDDEN = 5
+
+
+def _warn_hidden(name, hidden, settings):
+    """Warn of the patches of wall face no station saw on storey ``name`` (``(wall_id, u0, u1, v0, v1)``)."""
+    if not hidden:
+        return
+    for wall_id, u0, u1, v0, v1 in hidden:
+        log.info("wall %s: no station saw its face at %.2f-%.2f m along it, %.2f-%.2f m high", wall_id, u0, u1,
+                 v0, v1)
+    largest = sorted(hidden, key=lambda h: -(h[2] - h[1]) * (h[4] - h[3]))[:WARN_HIDDEN]
+    named = "; ".join("%s at %.2f-%.2f m along, %.2f-%.2f m high" % h for h in largest)
+    more = " and %d more (-v lists them)" % (len(hidden) - len(largest)) if len(hidden) > len(largest) else ""
+    log.warning("%s: no station saw %s of wall face at least %.2f m wide and %.2f m high, behind furniture or "
+                "open door leaves, where a window or door may hide: %s%s. Scan there again or check on site", name,
+                "1 patch" if len(hidden) == 1 else "%d patches" % len(hidden), settings.hidden_min_width,
+                settings.hidden_min_height, named, more)
 
 
 def _blocked(frame, walls, others, settings):
@@ -234,7 +258,8 @@ def _on_the_floor(faces, m, frame, settings):
 
 def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
     faces = face_points(near, frame, settings=settings)
-    holes = find_holes(near, crossing, frame, settings=settings, faces=faces)
+    rasters = face_rasters(near, crossing, frame, settings=settings, faces=faces)
+    holes = find_holes(near, crossing, frame, settings=settings, rasters=rasters)
     seen_by = None if station is None else np.take(np.asarray(station), near.rows)
     closed = find_closed_doors(near, _sides(near, frame, seen_by, sensors), frame, settings=settings)
     blocked = _blocked(frame, walls, walls, settings)
@@ -271,7 +296,10 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
         found = [f for f in found if all(f is not o for o in over)]
         found.append(_Found(frame, DOOR, "open", hidden.u0, hidden.u1, 0.0, hidden.v1, 0, hidden.swing,
                             float("nan"), float("nan"), hidden.unseen))
-    return _apart(found)
+    found = _apart(found)
+    unseen = find_hidden_faces(rasters, settings=settings, openings=[(f.u0, f.u1, f.v0, f.v1) for f in found],
+                               blocked=blocked)
+    return found, unseen
 
 
 def _apart(found):
@@ -418,7 +446,9 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
                       list(zip(nears, fitted, crossings)), [len(n.u) for n in nears])
     windows, doors, reveals = [], [], []
     window_no, door_no = first_ids
-    for frame, fit, openings in zip(frames, fitted, found):
+    hidden = tuple((frame.wall_id,) + patch for frame, (_, patches) in zip(frames, found) for patch in patches)
+    _warn_hidden(storey.name, hidden, settings)
+    for frame, fit, (openings, _) in zip(frames, fitted, found):
         for f in openings:
             position = frame.plan_point((f.u0 + f.u1) / 2.0)
             unseen, confidence = _unseen_edges(f)
@@ -442,4 +472,4 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
     merge = _fragments(frames, mine, crossings, settings)
     log.info("%s: %d windows, %d doors (%d closed) in %d walls", storey.name, len(windows), len(doors),
              sum(d.state == "closed" for d in doors), len(frames))
-    return Openings(tuple(windows), tuple(doors), merge, tuple(reveals))
+    return Openings(tuple(windows), tuple(doors), merge, tuple(reveals), hidden)

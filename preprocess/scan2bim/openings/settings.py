@@ -166,6 +166,12 @@ class OpeningSettings:
                               "face (frames and casings are nearer).", low=0.0, high=0.5)
     leaf_reach: float = setting(0.8, "... up to this share of the door's width in front of the face.",
                                 low=0.1, high=1.0)
+    # find_hidden_faces
+    hidden_min_width: float = setting(0.6, "A patch of wall face no station saw (a shadow without rays) at least this "
+                                      "wide (m) and hidden_min_height high may hide a window or door: run warns "
+                                      "of it.", low=0.1, high=10.0)
+    hidden_min_height: float = setting(1.0, "... and at least this high (m): taller than a sideboard's shadow.",
+                                       low=0.1, high=10.0)
     # adapt_openings
     adapt_to_spacing: bool = setting(True, "Scale the cells, bands and point counts above for a scan sparser than "
                                      "reference_spacing between points (the spacing the wall stage measures).")

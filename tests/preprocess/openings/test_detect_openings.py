@@ -302,3 +302,24 @@ def test_a_window_split_by_a_shadow_takes_the_sill_and_head_its_seen_part_showed
     (one,) = _apart([part, whole])
     assert (one.u0, one.u1, one.v0, one.v1) == (2.13, 2.92, 0.662, 1.880)
     assert one.unseen == () and one.limits == ()
+
+
+def test_run_warns_of_the_wall_behind_a_wardrobe_where_a_window_or_door_may_hide(caplog):
+    import logging
+    rng = np.random.default_rng(11)
+    # a wardrobe 1 m wide and 2 m tall, 0.4 m in front of the face: its shadow is wider and taller on the face
+    x0, x1, front, top = 3.0, 4.0, 0.5, 2.0
+    scale = (SENSOR[1] - HALF) / (SENSOR[1] - front)
+    shadow = (SENSOR[0] + (x0 - SENSOR[0]) * scale, SENSOR[0] + (x1 - SENSOR[0]) * scale, 0.0,
+              SENSOR[2] + (top - SENSOR[2]) * scale)
+    points, station, sensors = _scan([face_grid(1, [], rng=rng, hidden=[shadow]),
+                                      box_points(x0, x1, 0.4, front, 0.0, top)])
+    with caplog.at_level(logging.WARNING, logger="scan2bim.openings.detect_openings"):
+        found = detect_openings(points, [host_wall(exterior=True)], STOREY, station=station, sensors=sensors,
+                                settings=SETTINGS)
+    assert found.windows == () and found.doors == ()
+    (patch,) = found.hidden
+    assert patch[0] == "W1"
+    assert abs(patch[1] - shadow[0]) <= 0.1 and abs(patch[2] - shadow[1]) <= 0.1 and patch[4] >= top
+    (message,) = [r.getMessage() for r in caplog.records if "no station saw" in r.getMessage()]
+    assert "W1 at %.2f-" % patch[1] in message and "check on site" in message
