@@ -19,11 +19,11 @@
 >>> from scan2bim.openings.settings import OpeningSettings
 >>> s = OpeningSettings()
 >>> hole = Hole("through", 1.0, 2.0, 0.0, 2.1, 500, 0.8)
->>> classify_hole(hole, Measured(1.0, 1.9, 0.0, 2.05, 2, float("nan"), float("nan")), settings=s)
+>>> classify_hole(hole, Measured(1.0, 1.9, 0.0, 2.05, 2), settings=s)
 ('door', 'open')
->>> classify_hole(hole, Measured(1.0, 2.0, 0.9, 2.0, 1, 0.3, 0.0), settings=s)
+>>> classify_hole(hole, Measured(1.0, 2.0, 0.9, 2.0, 1), settings=s)
 ('window', None)
->>> classify_hole(hole, Measured(1.0, 2.0, 0.0, 1.0, 1, 0.3, 0.0), settings=s) is None
+>>> classify_hole(hole, Measured(1.0, 2.0, 0.0, 1.0, 1), settings=s) is None
 True
 """
 from ..handoff.model import DOOR, WINDOW

@@ -42,7 +42,7 @@ from .find_hidden_faces import find_hidden_faces
 from .find_holes import THROUGH, face_points, face_rasters, find_holes
 from .fit_faces import fit_faces
 from .in_threads import largest_first
-from .measure_openings import Measured, Reveal, measure_opening
+from .measure_openings import Measured, measure_opening
 from .project_to_wall import PlanIndex, WallPoints, project_cells, wall_frame
 from .trace_rays import estimate_sensors, ray_sample, sample_stride, sort_stations, trace_rays
 
@@ -51,7 +51,7 @@ log = logging.getLogger(__name__)
 
 @dataclass(frozen=True)
 class Openings:
-    """The stage's result: windows and doors (tuples of Opening), wall pairs to merge, reveals, and the
+    """The stage's result: windows and doors (tuples of Opening), wall pairs to merge, and the
     patches of wall face no station saw (``hidden``: ``(wall_id, u0, u1, v0, v1)``, m along the wall and
     above its floor, where an opening may hide: :mod:`.find_hidden_faces`).
 
@@ -61,7 +61,6 @@ class Openings:
     windows: tuple
     doors: tuple
     merge: tuple
-    reveals: tuple
     hidden: tuple = ()
 
     def __iter__(self):
@@ -79,8 +78,6 @@ class _Found:
     v1: float
     rays: int
     swing: object
-    thickness: float
-    centre: float
     unseen: tuple = ()
     limits: tuple = ()      #: (edge, value): how far an unseen edge can reach (:attr:`.Measured.limits`)
 
@@ -266,7 +263,7 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
     found = []
     for hole in holes + closed:
         m = (measure_opening(near, frame, hole, crossing, settings=settings) if hole.kind == THROUGH
-             else Measured(hole.u0, hole.u1, hole.v0, hole.v1, 1, float("nan"), float("nan")))
+             else Measured(hole.u0, hole.u1, hole.v0, hole.v1, 1))
         if hole.kind == THROUGH:
             m = _on_the_floor(faces, m, frame, settings)
         what = classify_hole(hole, m, settings=settings)
@@ -282,7 +279,7 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
         swing = door_swing(near, frame, m.u0, m.u1, settings=settings) if state == "open" else None
         if state == "open" and swing is None and m.shadowed:
             m, swing = _leaf_jamb(near, frame, m, settings)
-        found.append(_Found(frame, kind, state, m.u0, m.u1, m.v0, m.v1, hole.rays, swing, m.thickness, m.centre,
+        found.append(_Found(frame, kind, state, m.u0, m.u1, m.v0, m.v1, hole.rays, swing,
                             m.unseen, m.limits))
     sensor_u = _sensor_u(near, frame, seen_by, sensors)
     for hidden in find_hidden_doors(near, frame, sensor_u=sensor_u, settings=settings, faces=faces):
@@ -295,7 +292,7 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
                  frame.wall_id, hidden.u0, hidden.u1, len(over))
         found = [f for f in found if all(f is not o for o in over)]
         found.append(_Found(frame, DOOR, "open", hidden.u0, hidden.u1, 0.0, hidden.v1, 0, hidden.swing,
-                            float("nan"), float("nan"), hidden.unseen))
+                            hidden.unseen))
     found = _apart(found)
     unseen = find_hidden_faces(rasters, settings=settings, openings=[(f.u0, f.u1, f.v0, f.v1) for f in found],
                                blocked=blocked)
@@ -423,7 +420,7 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
     """
     mine = [w for w in walls if w.level == storey.name and w.length > 0]
     if len(points) == 0 or not mine:
-        return Openings((), (), (), ())
+        return Openings((), (), ())
     frames = [wall_frame(w, floor=storey.floor) for w in mine]
     top = max(f.floor + f.height for f in frames)
     with ThreadPoolExecutor(max_workers=settings.threads) if settings.threads > 1 else nullcontext() as pool:
@@ -444,11 +441,11 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
                                extend=settings.max_fragment_gap, pool=pool, stations=stations)
         found = largest_first(pool, lambda w: _wall_openings(*w, mine, station, sensors, settings),
                       list(zip(nears, fitted, crossings)), [len(n.u) for n in nears])
-    windows, doors, reveals = [], [], []
+    windows, doors = [], []
     window_no, door_no = first_ids
     hidden = tuple((frame.wall_id,) + patch for frame, (_, patches) in zip(frames, found) for patch in patches)
     _warn_hidden(storey.name, hidden, settings)
-    for frame, fit, (openings, _) in zip(frames, fitted, found):
+    for frame, (openings, _) in zip(frames, found):
         for f in openings:
             position = frame.plan_point((f.u0 + f.u1) / 2.0)
             unseen, confidence = _unseen_edges(f)
@@ -466,10 +463,7 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
                                        f.u1 - f.u0, f.v1 - f.v0, f.v0, confidence=confidence,
                                        unseen_edges=unseen))
                 window_no += 1
-                if frame.exterior and np.isfinite(f.thickness):
-                    reveals.append(Reveal(frame.wall_id, f.thickness,
-                                          f.centre + float((fit.start - frame.start) @ frame.normal)))
     merge = _fragments(frames, mine, crossings, settings)
     log.info("%s: %d windows, %d doors (%d closed) in %d walls", storey.name, len(windows), len(doors),
              sum(d.state == "closed" for d in doors), len(frames))
-    return Openings(tuple(windows), tuple(doors), merge, tuple(reveals), hidden)
+    return Openings(tuple(windows), tuple(doors), merge, hidden)

@@ -1,11 +1,12 @@
-"""Clear sizes of openings, measured where the wall's faces stop; wall thickness from reveals.
+"""Clear sizes of openings, measured on their reveals or where the wall's faces stop.
 
-Each edge of a hole is where the face points stop: the last points of a face
-beside (or above, below) the hole, measured on each face that was scanned and
-averaged over the faces. The rectangle :func:`~.find_holes.find_holes` gives
-only says where to look. The reveals (the jambs and the sill, inside the
-wall's thickness) show how thick the wall is: :func:`refine_exterior_widths`
-gives the wall stage those thicknesses for its exterior walls.
+Each edge of a hole is measured on its reveal (the jambs, the sill, the
+soffit: a plane inside the wall's thickness) or where the face points stop:
+the last points of a face beside (or above, below) the hole, measured on each
+face that was scanned and averaged over the faces. The rectangle
+:func:`~.find_holes.find_holes` gives only says where to look. (The wall
+stage takes an exterior wall's thickness from the reveals itself:
+:mod:`scan2bim.walls.pair_faces`.)
 
 >>> import numpy as np
 >>> from scan2bim.handoff.model import Wall
@@ -22,7 +23,7 @@ gives the wall stage those thicknesses for its exterior walls.
 ([1.0, 2.2, 0.9, 2.0], 1)
 """
 import logging
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -34,11 +35,9 @@ log = logging.getLogger(__name__)
 
 @dataclass(frozen=True)
 class Measured:
-    """A measured opening in wall coordinates: edges (m), faces it was measured on, reveal thickness.
+    """A measured opening in wall coordinates: edges (m) and the faces it was measured on.
 
-    ``thickness`` and ``centre`` (the reveals' mid-depth, as an offset ``n`` from
-    the centre-line) are NaN where too few reveal points were seen. ``unseen``
-    names the edges (``"u0"``, ``"u1"``, ``"v0"``, ``"v1"``) that neither a
+    ``unseen`` names the edges (``"u0"``, ``"u1"``, ``"v0"``, ``"v1"``) that neither a
     reveal nor a face showed: there the hole's own extent stands in, where the
     rays through it stopped, so the opening may be larger on that side.
     """
@@ -48,8 +47,6 @@ class Measured:
     v0: float
     v1: float
     faces: int
-    thickness: float
-    centre: float
     unseen: tuple = ()
     #: ``(edge, u)`` of the jambs where a face stopped at least ``shadow_edge`` short of the cells rays crossed
     #: or nothing hid (``u``), a shadow between: a window's jamb, or an open door leaf's shadow
@@ -57,15 +54,6 @@ class Measured:
     #: ``(edge, value)`` of the unseen edges: where the wall's faces resume beyond them (the most the opening
     #: can reach there), where known
     limits: tuple = ()
-
-
-@dataclass(frozen=True)
-class Reveal:
-    """The wall thickness one opening's reveals show: host wall id, thickness (m), centre offset (m)."""
-
-    wall_id: str
-    thickness: float
-    centre: float
 
 
 def _edge(values, across, low, high, upper, settings):
@@ -210,10 +198,9 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
                          and (edge - got[key]) * sign >= settings.shadow_edge)
     if rays is not None and through:
         got = _cover_rays(got, rays, around, settings)
-    thickness, centre = _reveal_thickness(near, got, settings) if faces else (float("nan"), float("nan"))
     limits = tuple((key, float(bound[key])) for key in unseen if key in bound)
     return Measured(got["u0"], got["u1"], max(0.0, got["v0"]), min(frame.height, got["v1"]), faces,
-                    thickness, centre, tuple(unseen), shadowed, limits)
+                    tuple(unseen), shadowed, limits)
 
 
 def _far_jamb(near, frame, key, got, reach, rays, settings):
@@ -264,58 +251,3 @@ def _cover_rays(edges, rays, box, settings):
     v0, v1 = np.quantile(v[inside], [q, 1.0 - q])
     return {"u0": min(edges["u0"], float(u0)), "u1": max(edges["u1"], float(u1)),
             "v0": min(edges["v0"], float(v0)), "v1": max(edges["v1"], float(v1))}
-
-
-def _reveal_thickness(near, edges, settings):
-    """Thickness and centre offset from the jamb and sill points of a measured opening."""
-    u0, u1, v0, v1 = edges["u0"], edges["u1"], edges["v0"], edges["v1"]
-    band = settings.face_outside
-    dv, du = (v1 - v0) / 4.0, (u1 - u0) / 4.0
-    rows = (near.v >= v0 + dv) & (near.v <= v1 - dv)
-    jambs = rows & (((near.u >= u0) & (near.u <= u0 + band)) | ((near.u >= u1 - band) & (near.u <= u1)))
-    sill = (v0 > 0) & (near.u >= u0 + du) & (near.u <= u1 - du) & (np.abs(near.v - v0) <= band / 2.0)
-    n = near.n[jambs | sill]
-    if len(n) < settings.min_reveal_points:
-        return float("nan"), float("nan")
-    lo, hi = np.quantile(n, [settings.edge_quantile, 1.0 - settings.edge_quantile])
-    return float(hi - lo), float((hi + lo) / 2.0)
-
-
-def refine_exterior_widths(walls, reveals, *, settings):
-    """Exterior walls with the thickness their window reveals show; other walls unchanged.
-
-    Parameters
-    ----------
-    walls : sequence of Wall
-    reveals : sequence of Reveal
-        From :func:`~.detect_openings.detect_openings` (``result.reveals``).
-
-    A wall with reveals gets the median of their thicknesses as its width, its
-    centre-line moved to the reveals' median mid-depth, and ``width_assumed``
-    False. Walls without reveals (or interior walls) are returned as they are.
-
-    Examples
-    --------
-    >>> from scan2bim.handoff.model import Wall
-    >>> from scan2bim.openings.settings import OpeningSettings
-    >>> w = Wall("W1", "Level 0", (0.0, 0.0), (4.0, 0.0), 0.3, 2.5, exterior=True, width_assumed=True)
-    >>> out, = refine_exterior_widths([w], [Reveal("W1", 0.36, -0.03)] * 3, settings=OpeningSettings())
-    >>> round(out.width, 2), out.start, out.width_assumed
-    (0.36, (0.0, -0.03), False)
-    """
-    out = []
-    for wall in walls:
-        mine = [r for r in reveals if r.wall_id == wall.id and np.isfinite(r.thickness)]
-        if not wall.exterior or len(mine) == 0:
-            out.append(wall)
-            continue
-        thickness = float(np.median([r.thickness for r in mine]))
-        shift = float(np.median([r.centre for r in mine]))
-        d = np.subtract(wall.end, wall.start) / max(wall.length, 1e-12)
-        nx, ny = -d[1] * shift, d[0] * shift
-        log.info("wall %s: %d reveal(s) show %.3f m thickness (was %.3f m)", wall.id, len(mine), thickness,
-                 wall.width)
-        out.append(replace(wall, width=thickness, width_assumed=False,
-                           start=(float(wall.start[0] + nx), float(wall.start[1] + ny)),
-                           end=(float(wall.end[0] + nx), float(wall.end[1] + ny))))
-    return tuple(out)

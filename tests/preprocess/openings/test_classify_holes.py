@@ -11,7 +11,7 @@ HOLE = Hole(THROUGH, 1.0, 1.25, 0.9, 1.8, 300, 0.8)
 
 def _measured(limits):
     # 0.25 m of rays through a window whose start jamb an open door leaf hid from every station
-    return Measured(1.0, 1.25, 0.9, 1.8, 1, 0.3, 0.0, unseen=("u0",), limits=limits)
+    return Measured(1.0, 1.25, 0.9, 1.8, 1, unseen=("u0",), limits=limits)
 
 
 def test_a_narrow_hole_whose_unseen_jamb_can_reach_an_opening_s_width_is_a_window():

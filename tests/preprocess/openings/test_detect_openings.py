@@ -250,7 +250,7 @@ def test_an_open_leaf_standing_where_the_seen_cells_begin_is_the_hinge_jamb_the_
     leaf = WallPoints(np.full(depth.size, 2.0) + rng.normal(0.0, 0.002, depth.size), HALF + 0.02 + depth.ravel(),
                       v.ravel(), np.arange(depth.size))
     # the face stopped 0.25 m short of the hinge (the leaf's shadow), the seen cells begin at the jamb
-    short = Measured(1.75, 2.9, 0.0, 2.1, 1, float("nan"), float("nan"), shadowed=(("u0", 2.0),))
+    short = Measured(1.75, 2.9, 0.0, 2.1, 1, shadowed=(("u0", 2.0),))
     assert door_swing(leaf, frame, short.u0, short.u1, settings=SETTINGS) is None    # no leaf beside 1.75 m
     door, swing = _leaf_jamb(leaf, frame, short, SETTINGS)
     assert (door.u0, door.u1) == (2.0, 2.9) and door.unseen == ()
@@ -295,9 +295,9 @@ def test_a_window_split_by_a_shadow_takes_the_sill_and_head_its_seen_part_showed
     from scan2bim.openings.detect_openings import _apart, _Found
     from scan2bim.openings.project_to_wall import wall_frame
     frame = wall_frame(host_wall(exterior=True), floor=0.0)
-    whole = _Found(frame, "window", None, 2.13, 2.92, 0.68, 2.28, 40, None, 0.4, 0.0, unseen=("v0", "v1"),
+    whole = _Found(frame, "window", None, 2.13, 2.92, 0.68, 2.28, 40, None, unseen=("v0", "v1"),
                    limits=(("v0", 0.5), ("v1", 2.4)))
-    part = _Found(frame, "window", None, 2.56, 2.925, 0.662, 1.880, 600, None, 0.4, 0.0, unseen=("u0",),
+    part = _Found(frame, "window", None, 2.56, 2.925, 0.662, 1.880, 600, None, unseen=("u0",),
                   limits=(("u0", 2.12),))
     (one,) = _apart([part, whole])
     assert (one.u0, one.u1, one.v0, one.v1) == (2.13, 2.92, 0.662, 1.880)
