@@ -262,7 +262,7 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
     blocked = _blocked(frame, walls, walls, settings)
     found = []
     for hole in holes + closed:
-        m = (measure_opening(near, frame, hole, crossing, settings=settings) if hole.kind == THROUGH
+        m = (measure_opening(near, frame, hole, crossing, settings=settings, rasters=rasters) if hole.kind == THROUGH
              else Measured(hole.u0, hole.u1, hole.v0, hole.v1, 1))
         if hole.kind == THROUGH:
             m = _on_the_floor(faces, m, frame, settings)

@@ -23,6 +23,7 @@ stage takes an exterior wall's thickness from the reveals itself:
 ([1.0, 2.2, 0.9, 2.0], 1)
 """
 import logging
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -89,7 +90,7 @@ def _reveal(values, settings):
     return float(q2) if q3 - q1 <= settings.reveal_spread else None
 
 
-def measure_opening(near, frame, hole, rays=None, *, settings):
+def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
     """The clear rectangle of ``hole`` on ``frame``'s wall: a :class:`Measured`.
 
     Each edge is measured first on its reveal (a jamb, the sill's top, the
@@ -105,6 +106,10 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
     ``shadowed`` (the caller decides: an open door's leaf may stand there).
     ``rays`` (the wall's :class:`~.trace_rays.WallRays`) passed through the
     opening, so its edges are at least as far out as the rays that crossed it.
+    With the wall's ``rasters`` (:func:`~.find_holes.face_rasters`), a sill or
+    head whose face stops at a shadow's edge well short of those cells
+    (``shadow_edge``, with ``shadow_share`` of the cells between in the
+    shadow) is ``unseen``: the shadow ended the face, not the opening.
     """
     s, c = settings.edge_search, settings.cell
     everything = near
@@ -196,11 +201,33 @@ def measure_opening(near, frame, hole, rays=None, *, settings):
         shadowed = tuple((key, float(edge)) for key, edge, sign in (("u0", visible[0], 1.0), ("u1", visible[1], -1.0))
                          if key not in unseen and key not in revealed
                          and (edge - got[key]) * sign >= settings.shadow_edge)
+    # a sill or head whose face stops at a shadow's edge, the shadow running on to the cells rays crossed or
+    # nothing hid: furniture (a table under the window) ended the face, not the opening; the edge is unseen,
+    # where those cells end (the face's edge is as far as it can reach)
+    if visible is not None and rasters is not None:
+        for key, edge, sign in (("v0", visible[2], 1.0), ("v1", visible[3], -1.0)):
+            if key in unseen or key in revealed or (edge - got[key]) * sign < settings.shadow_edge:
+                continue
+            if _in_shadow(rasters, got["u0"], got["u1"], *sorted((got[key], float(edge))), settings):
+                log.debug("wall %s: the %s's face stops at %.3f m, at a shadow's edge; unseen, at %.3f m",
+                          frame.wall_id, key, got[key], edge)
+                got[key] = float(edge)
+                unseen.append(key)
     if rays is not None and through:
         got = _cover_rays(got, rays, around, settings)
     limits = tuple((key, float(bound[key])) for key in unseen if key in bound)
     return Measured(got["u0"], got["u1"], max(0.0, got["v0"]), min(frame.height, got["v1"]), faces,
                     tuple(unseen), shadowed, limits)
+
+
+def _in_shadow(rasters, u0, u1, v0, v1, settings):
+    """Whether most (``shadow_share``) of the face cells of ``rasters`` in u0-u1 x v0-v1 (m; a cell in from
+    the jambs) lie in a shadow without rays and show no face."""
+    c = rasters.cell
+    i0, i1 = int(math.floor(u0 / c)) + 1, int(math.ceil(u1 / c)) - 1
+    j0, j1 = int(math.floor(v0 / c)), int(math.ceil(v1 / c))
+    cells = (rasters.hidden & rasters.open_cells)[max(0, i0):max(0, i1), max(0, j0):max(0, j1)]
+    return cells.size > 0 and float(cells.mean()) >= settings.shadow_share
 
 
 def _far_jamb(near, frame, key, got, reach, rays, settings):

@@ -114,6 +114,9 @@ class OpeningSettings:
                                  "more outside its cells that rays crossed or nothing hid: a leaf standing where "
                                  "those cells begin is its hinge jamb (the face stopped at the leaf's shadow).",
                                  low=0.02, high=1.0)
+    shadow_share: float = setting(0.5, "A window's sill or head whose face stops at least shadow_edge short of the "
+                                  "cells rays crossed, with this share of the cells between in a shadow without "
+                                  "rays, is unseen: furniture ended the face.", low=0.05, high=1.0)
     min_edge_points: int = setting(8, "Fewest face points that measure an edge on one face.", low=1, high=1000)
     reveal_spread: float = setting(0.02, "A reveal's points lie on one plane across the wall: their position "
                                    "along the wall (or height) varies at most this (m, inter-quartile range).",

@@ -3,7 +3,7 @@ import numpy as np
 
 from scan2bim.handoff.model import Wall
 from scan2bim.openings.adapt_openings import adapt_opening_settings
-from scan2bim.openings.find_holes import THROUGH, Hole
+from scan2bim.openings.find_holes import THROUGH, Hole, face_rasters
 from scan2bim.openings.measure_openings import measure_opening
 from scan2bim.openings.project_to_wall import WallPoints, wall_frame
 from scan2bim.openings.settings import OpeningSettings
@@ -128,3 +128,32 @@ def test_a_scan_barely_sparser_than_the_reference_still_measures_a_jamb_on_its_r
     near, hole, rays = _window_with_a_shadowed_end(2.3)
     m = measure_opening(near, FRAME, hole, rays, settings=settings)
     assert abs(m.u1 - 2.3) <= 0.01 and "u1" not in m.unseen
+
+
+def _window_over_a_table(rng):
+    """A window at 1.0-2.0 m along, 0.9-2.0 m high, on one face; a table in front hides the face from 0.5 m to
+    1.1 m high beneath and across it (its shadow, where its points' rays would have met the wall), so the
+    rays through the window begin at 1.1 m and the face below stops at 0.5 m."""
+    u, n, v = _both_faces([(1.0, 2.0, 0.9, 2.0)], hidden=[(0.6, 2.4, 0.5, 1.1)])
+    ru, rv = rng.uniform(1.02, 1.98, 300), rng.uniform(1.12, 1.98, 300)
+    su, sv = rng.uniform(0.6, 2.4, 3000), rng.uniform(0.5, 1.1, 3000)
+    hole = Hole(THROUGH, 1.0, 2.0, 0.5, 2.0, 300, 0.5, seed=(1.0, 2.0, 1.1, 2.0), visible=(1.0, 2.0, 1.1, 2.0),
+                bound=(1.0, 2.0, 0.5, 2.0))
+    return _points(u, n, v), hole, WallRays(ru, rv, su, sv)
+
+
+def test_a_sill_whose_face_stops_at_a_table_s_shadow_is_unseen_not_the_shadow_s_edge():
+    near, hole, rays = _window_over_a_table(np.random.default_rng(6))
+    rasters = face_rasters(near, rays, FRAME, settings=OpeningSettings())
+    m = measure_opening(near, FRAME, hole, rays, settings=OpeningSettings(), rasters=rasters)
+    assert "v0" in m.unseen and abs(m.v0 - 1.1) <= 0.05 and abs(m.v1 - 2.0) <= 0.03
+    # without the shadow's cells, the face's last point below the table was the sill: 0.4 m low
+    assert measure_opening(near, FRAME, hole, rays, settings=OpeningSettings()).v0 <= 0.55
+
+
+def test_a_sill_whose_face_stops_at_the_opening_stays_measured_there():
+    near, hole, rays = _window_over_a_table(np.random.default_rng(6))
+    seen = WallRays(rays.u, rays.v, np.zeros(0), np.zeros(0))      # nothing in front: the face's end was seen
+    rasters = face_rasters(near, seen, FRAME, settings=OpeningSettings())
+    m = measure_opening(near, FRAME, hole, seen, settings=OpeningSettings(), rasters=rasters)
+    assert "v0" not in m.unseen and m.v0 <= 0.55
