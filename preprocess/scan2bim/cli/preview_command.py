@@ -6,7 +6,8 @@ DESCRIPTION = (
     "Draw OUTDIR/preview/level_<n>.png for each level of the hand-off OUTDIR: the walls with their thickness "
     "and ids, windows and doors with plan symbols, rooms with names and areas, over the point density seen "
     "from above. The density comes from --cloud FILE... when given, else from the density_<n>.npz that "
-    "`scan2bim run` stored in OUTDIR/preview/, else it is left out.")
+    "`scan2bim run` stored in OUTDIR/preview/, else it is left out. The stretches of wall no station saw "
+    "(hidden_<n>.json, stored there by `scan2bim run`) are hatched.")
 
 
 def add_arguments(parser):
@@ -42,7 +43,8 @@ def run(args):
     from ..atomic import write_bytes_atomic
     from ..errors import HandoffError
     from ..handoff.read_handoff import read_handoff
-    from ..preview.draw_preview import density_file, draw_level, level_file, load_density, _pyplot
+    from ..preview.draw_preview import (_pyplot, density_file, draw_level, hidden_file, level_file, load_density,
+                                        load_hidden)
 
     handoff = read_handoff(args.handoff)
     stored = args.handoff / "preview"
@@ -56,7 +58,7 @@ def run(args):
     plt = _pyplot()
     import io
     for index, level in enumerate(handoff.manifest.levels):
-        fig = draw_level(handoff, level, density=densities[index])
+        fig = draw_level(handoff, level, density=densities[index], hidden=load_hidden(hidden_file(stored, index)))
         buf = io.BytesIO()
         fig.savefig(buf, format="png")
         plt.close(fig)

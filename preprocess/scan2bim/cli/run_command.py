@@ -75,7 +75,7 @@ def run(args):
         write_handoff_files(result.handoff, tmp)
         if not args.no_preview:
             from ..preview.draw_preview import write_previews
-            write_previews(result.handoff, tmp / "preview", storeys=result.storeys)
+            write_previews(result.handoff, tmp / "preview", storeys=result.storeys, hidden=result.hidden)
         if args.ifc is not None:
             # Written inside the atomic block: a failed IFC leaves no hand-off either.
             from ..ifc.write_ifc import write_ifc

@@ -51,12 +51,14 @@ class StoreyView:
 
 @dataclass(frozen=True)
 class PipelineResult:
-    """The hand-off, the storeys' plan densities and each stage's record."""
+    """The hand-off, the storeys' plan densities, each stage's record, and the patches of wall face no station
+    saw (``hidden``: ``(level, wall_id, u0, u1, v0, v1)``, where a window or door may hide)."""
 
     handoff: Handoff
     storeys: tuple
     stages: tuple
     points: int
+    hidden: tuple = ()
 
     def stage_seconds(self):
         """Total seconds per stage name, in the order the stages first ran."""
@@ -176,7 +178,7 @@ def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
     from ..openings.detect_openings import detect_openings
     from ..openings.station_storeys import station_storeys
     from ..openings.trace_rays import sample_stride
-    windows, doors = [], []
+    windows, doors, hidden = [], [], []
     # each station's sensor, where the file does not give it, is estimated on the storey it stands on only (a
     # cloud without stations is taken as one on every storey: its points may come from several scanners)
     home = None if cloud.station is None else station_storeys(
@@ -193,6 +195,7 @@ def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
                            count=lambda r: len(r.windows) + len(r.doors))
         windows.extend(found.windows)
         doors.extend(found.doors)
+        hidden.extend((storey.name,) + patch for patch in found.hidden)
         for pair in found.merge:
             log.warning("%s: walls %s and %s are one wall split at an opening", storey.name, *pair)
     # --- rooms (issue 7): the closed regions between the walls' faces ----------------------------
@@ -208,4 +211,4 @@ def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
         created=datetime.datetime.now(datetime.timezone.utc).replace(microsecond=0).isoformat())
     handoff = Handoff(manifest=manifest, walls=tuple(walls), windows=tuple(windows), doors=tuple(doors),
                       rooms=rooms)
-    return PipelineResult(handoff, tuple(views), tuple(stages.records), int(len(points)))
+    return PipelineResult(handoff, tuple(views), tuple(stages.records), int(len(points)), tuple(hidden))

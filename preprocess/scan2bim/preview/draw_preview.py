@@ -4,9 +4,13 @@ Each plan shows the point density of the storey's wall slice seen from above
 (when known), the walls drawn with their thickness and their ids, the windows
 (thin lines in the wall) and doors (the leaf and its swing arc where the leaf
 was seen) with architect's plan symbols, a red ``?`` at each opening edge no
-station saw, and the rooms with their names and areas. The density is stored beside the PNGs (``density_<n>.npz``) so that
-``scan2bim preview`` can redraw the plans later without the cloud.
+station saw, the stretches of wall whose face no station saw where a window
+or door may hide (hatched orange), and the rooms with their names and areas.
+The density and those stretches are stored beside the PNGs
+(``density_<n>.npz``, ``hidden_<n>.json``) so that ``scan2bim preview`` can
+redraw the plans later without the cloud.
 """
+import json
 import logging
 from pathlib import Path
 
@@ -45,6 +49,27 @@ def load_density(path):
         return None
     with np.load(path) as data:
         return Raster(float(data["x0"]), float(data["y0"]), float(data["cell"]), data["values"])
+
+
+def hidden_file(folder, index):
+    """The path of level ``index``'s stored patches of wall face no station saw in the preview ``folder``."""
+    return Path(folder) / ("hidden_%d.json" % index)
+
+
+def save_hidden(patches, path):
+    """Store ``patches`` (``(wall_id, u0, u1, v0, v1)``: m along the wall and above its floor) as JSON."""
+    rows = [{"wall": w, "start": float(u0), "end": float(u1), "bottom": float(v0), "top": float(v1)}
+            for w, u0, u1, v0, v1 in patches]
+    Path(path).write_text(json.dumps({"hidden_faces": rows}, indent=1), encoding="utf-8")
+
+
+def load_hidden(path):
+    """The patches stored by :func:`save_hidden`, or ``()`` if there is no such file."""
+    path = Path(path)
+    if not path.is_file():
+        return ()
+    rows = json.loads(path.read_text(encoding="utf-8"))["hidden_faces"]
+    return tuple((r["wall"], r["start"], r["end"], r["bottom"], r["top"]) for r in rows)
 
 
 def _unit(wall):
@@ -151,8 +176,23 @@ def _mark_unseen(ax, wall, opening):
                 zorder=8)
 
 
-def draw_level(handoff, level, *, density=None):
-    """A matplotlib figure of the plan of ``level`` (a :class:`~scan2bim.handoff.model.Level`)."""
+HIDDEN_COLOUR = "#e07b00"
+
+
+def _draw_hidden(ax, wall, patch):
+    """A hatched orange band over ``wall`` along the stretch ``patch`` (``(wall_id, u0, u1, v0, v1)``) whose face
+    no station saw."""
+    u, _ = _unit(wall)
+    n = np.array([-u[1], u[0]])
+    h = wall.width / 2.0 + 0.04
+    a, b = np.asarray(wall.start) + u * patch[1], np.asarray(wall.start) + u * patch[2]
+    ring = np.array([a + n * h, b + n * h, b - n * h, a - n * h])
+    ax.fill(ring[:, 0], ring[:, 1], facecolor="none", edgecolor=HIDDEN_COLOUR, hatch="////", lw=0.8, zorder=6)
+
+
+def draw_level(handoff, level, *, density=None, hidden=()):
+    """A matplotlib figure of the plan of ``level`` (a :class:`~scan2bim.handoff.model.Level`); ``hidden``:
+    the patches of wall face no station saw (``(wall_id, u0, u1, v0, v1)``), hatched."""
     plt = _pyplot()
     walls = [w for w in handoff.walls if w.level == level.name]
     openings = [o for o in handoff.windows + handoff.doors if o.level == level.name]
@@ -206,6 +246,9 @@ def draw_level(handoff, level, *, density=None):
             continue
         (_draw_door if o.kind == "door" else _draw_window)(ax, host, o)
         _mark_unseen(ax, host, o)
+    for patch in hidden:
+        if patch[0] in by_id:
+            _draw_hidden(ax, by_id[patch[0]], patch)
     ax.set_xlim(lo[0], hi[0])
     ax.set_ylim(lo[1], hi[1])
     ax.set_aspect("equal")
@@ -213,9 +256,10 @@ def draw_level(handoff, level, *, density=None):
     ax.set_xlabel("x (m, local)")
     ax.set_ylabel("y (m, local)")
     n_win = sum(1 for o in openings if o.kind != "door")
-    ax.set_title("%s: floor z = %.2f m, clear height %.2f m; %d walls, %d windows, %d doors%s" % (
+    ax.set_title("%s: floor z = %.2f m, clear height %.2f m; %d walls, %d windows, %d doors%s%s" % (
         level.name, level.elevation, level.height, len(walls), n_win, len(openings) - n_win,
-        ", %d rooms" % len(rooms) if rooms else ""), fontsize=9)
+        ", %d rooms" % len(rooms) if rooms else "",
+        "; hatched: wall no station saw (%d)" % len(hidden) if hidden else ""), fontsize=9)
     fig.tight_layout()
     return fig
 
@@ -225,12 +269,14 @@ def level_file(folder, index):
     return Path(folder) / ("level_%d.png" % index)
 
 
-def write_previews(handoff, folder, *, storeys=None, densities=None):
+def write_previews(handoff, folder, *, storeys=None, densities=None, hidden=None):
     """Draw one PNG per level of ``handoff`` into ``folder``; return the paths written.
 
     ``storeys`` (from the pipeline) or ``densities`` (one raster or ``None`` per
     level) give the point density to draw under the plan; the densities from
-    ``storeys`` are stored beside the PNGs for later redraws.
+    ``storeys`` are stored beside the PNGs for later redraws. ``hidden`` (from
+    the pipeline: ``(level, wall_id, u0, u1, v0, v1)``) are the patches of wall
+    face no station saw, drawn and stored beside the PNGs too.
     """
     plt = _pyplot()
     folder = Path(folder)
@@ -243,7 +289,11 @@ def write_previews(handoff, folder, *, storeys=None, densities=None):
             save_density(density, density_file(folder, index))
         elif densities is not None and index < len(densities):
             density = densities[index]
-        fig = draw_level(handoff, level, density=density)
+        patches = ()
+        if hidden is not None:
+            patches = tuple(h[1:] for h in hidden if h[0] == level.name)
+            save_hidden(patches, hidden_file(folder, index))
+        fig = draw_level(handoff, level, density=density, hidden=patches)
         path = level_file(folder, index)
         fig.savefig(path)
         plt.close(fig)

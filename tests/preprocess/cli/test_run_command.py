@@ -28,6 +28,7 @@ def test_the_sample_scan_gives_a_valid_handoff_and_a_preview(sample_run):
     code, out, _ = sample_run
     assert code == 0 and validate_path(out) == []
     assert (out / "preview" / "level_0.png").is_file() and (out / "preview" / "density_0.npz").is_file()
+    assert (out / "preview" / "hidden_0.json").is_file()
     manifest = json.loads((out / "manifest.json").read_text())
     assert manifest["settings"]["walls"]["exterior_thickness"] == 0.3 and manifest["sources"][0]["points"] > 10**6
 

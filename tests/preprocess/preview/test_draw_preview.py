@@ -41,3 +41,31 @@ def test_an_opening_edge_no_station_saw_is_marked_at_that_jamb(sample_handoff):
     d = np.subtract(host.end, host.start) / host.length
     end_jamb = np.asarray(window.position) + d * window.width / 2
     assert np.allclose(mark, end_jamb)
+
+
+def test_stretches_of_wall_no_station_saw_survive_their_round_trip(tmp_path):
+    from scan2bim.preview.draw_preview import hidden_file, load_hidden, save_hidden
+    patches = (("L0-W6", 4.08, 5.4, 0.0, 2.24), ("L0-W2", 0.5, 1.25, 0.3, 1.9))
+    save_hidden(patches, hidden_file(tmp_path, 0))
+    assert load_hidden(hidden_file(tmp_path, 0)) == patches
+    assert load_hidden(hidden_file(tmp_path, 1)) == ()
+
+
+def test_a_stretch_of_wall_no_station_saw_is_hatched_over_that_stretch_of_its_host(sample_handoff):
+    from scan2bim.preview.draw_preview import HIDDEN_COLOUR, draw_level
+    handoff = read_handoff(sample_handoff)
+    wall = handoff.walls[0]
+    level = next(lv for lv in handoff.manifest.levels if lv.name == wall.level)
+
+    def hatched(patches):
+        fig = draw_level(handoff, level, hidden=patches)
+        return [p for p in fig.axes[0].patches if p.get_hatch() and
+                np.allclose(p.get_edgecolor()[:3], matplotlib.colors.to_rgb(HIDDEN_COLOUR))], fig
+
+    import matplotlib.colors
+    assert hatched(())[0] == []
+    (band,), fig = hatched(((wall.id, 1.0, 2.0, 0.0, 2.1),))
+    d = np.subtract(wall.end, wall.start) / wall.length
+    along = (band.get_xy()[:, :2] - np.asarray(wall.start)) @ d
+    assert np.isclose(along.min(), 1.0) and np.isclose(along.max(), 2.0)
+    assert "no station saw (1)" in fig.axes[0].get_title()
