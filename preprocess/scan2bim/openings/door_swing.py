@@ -1,7 +1,8 @@
 """Where an open door's leaf stands: at which edge it is hinged and to which side it opens.
 
 An open leaf stands roughly square to its wall beside one edge of the
-opening, in one of the two rooms. The points in front of each face beside each
+opening, in one of the two rooms; a doorway wider than a leaf can be
+(``door_max_width``) has none. The points in front of each face beside each
 edge are counted; the box holding the most (at least ``min_leaf_points``) is
 where the leaf was seen. ``hinge`` is ``start`` when it is the opening's edge
 nearer the host wall's start, ``side`` is ``left`` when the leaf is on the left
@@ -18,6 +19,8 @@ of the host's start->end direction.
 Swing(hinge='end', side='right')
 >>> door_swing(leaf, frame, 0.5, 1.4, settings=OpeningSettings()) is None
 True
+>>> door_swing(leaf, frame, -0.5, 2.0, settings=OpeningSettings()) is None      # 2.5 m: no single leaf
+True
 """
 import numpy as np
 
@@ -26,8 +29,11 @@ from .project_to_wall import WallPoints
 
 
 def door_swing(near, frame, u0, u1, *, settings):
-    """The :class:`~scan2bim.handoff.model.Swing` of the door from ``u0`` to ``u1``, or ``None`` if no leaf was seen."""
+    """The :class:`~scan2bim.handoff.model.Swing` of the door from ``u0`` to ``u1``, or ``None`` if no leaf was seen
+    (or the doorway is wider than a leaf can be, ``door_max_width``: what stands beside it is something else)."""
     width = u1 - u0
+    if width > settings.door_max_width:
+        return None
     # only points beside the edges count (a wider band first, the exact boxes below)
     beside = np.flatnonzero((near.u >= u0 - 2.0 * settings.leaf_box) & (near.u <= u1 + 2.0 * settings.leaf_box))
     near = WallPoints(near.u[beside], near.n[beside], near.v[beside], near.rows[beside])

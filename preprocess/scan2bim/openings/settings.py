@@ -84,7 +84,8 @@ class OpeningSettings:
                                    "the floor: a door (or a French window, also a door).", low=0.0, high=0.5)
     door_min_height: float = setting(1.8, "A door is at least this high (m).", low=1.0, high=3.0)
     door_min_width: float = setting(0.6, "A closed door is at least this wide (m).", low=0.3, high=2.0)
-    door_max_width: float = setting(1.6, "A closed door is at most this wide (m).", low=0.5, high=4.0)
+    door_max_width: float = setting(1.6, "A door leaf is at most this wide (m): a closed door, a door found from its "
+                                    "open leaf; a wider doorway has no single leaf, so no swing.", low=0.5, high=4.0)
     min_recess_share: float = setting(0.5, "A closed door's hole is filled with a recessed leaf in at least "
                                       "this share of its cells.", low=0.0, high=1.0)
     max_recess: float = setting(0.08, "A closed door leaf is recessed at most this (m) behind the face that "

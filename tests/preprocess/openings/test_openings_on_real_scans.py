@@ -82,3 +82,11 @@ def test_the_doorways_are_door_high_and_the_windows_end_below_the_ceiling(real_r
     (level,) = handoff.manifest.levels
     assert all(2.0 <= d.height <= level.height for d in handoff.doors)
     assert all(w.sill + w.height <= level.height - 0.3 for w in handoff.windows)
+
+
+def test_the_doorways_wider_than_any_leaf_get_no_swing(real_room):
+    # the south opening (3.7-4.2 m) once got a leaf of its whole width from a bookcase's side beside it, and the
+    # preview drew a 4 m swing
+    handoff, _ = real_room
+    assert all(d.width > 2.0 for d in handoff.doors)
+    assert [d.swing for d in handoff.doors] == [None] * len(handoff.doors)
