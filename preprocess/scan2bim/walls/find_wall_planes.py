@@ -175,6 +175,11 @@ def find_wall_planes(columns, *, ceiling, settings=WallSettings()):
     if not directions:
         return WallFaces((), ())
     faces = _faces_of(tall, angle, flat, directions, min_cells, s)
+    extra = directions_off_faces(tall.xy, faces, directions, settings=s, min_mass=2 * min_cells)
+    if extra:
+        log.debug("directions %s shown by faces off their own", [round(float(np.degrees(d)), 2) for d in extra])
+        directions = directions + extra
+        faces = _faces_of(tall, angle, flat, directions, min_cells, s)
     refined = refine_directions(tall.xy, faces, directions, settings=s)
     if refined != directions:
         directions = refined
@@ -263,6 +268,81 @@ def _faces_of(tall, angle, flat, directions, min_cells, s):
     return faces
 
 
+class _FaceLines:
+    """Straight lines fitted (total least squares) through the cells ``xy`` of faces, for their angles."""
+
+    def __init__(self, xy, settings):
+        self.xy, self.s = xy, settings
+        self.along = {}     # per face angle: the cells' positions along it, sorted, and their order
+
+    def fit(self, f):
+        """The normal angle of the line through face ``f``'s cells and how many cells it holds (< 3: no line)."""
+        s, xy = self.s, self.xy
+        if f.angle not in self.along:
+            t = xy @ f.along
+            order = np.argsort(t, kind="stable")
+            self.along[f.angle] = (t[order], order)
+        t, order = self.along[f.angle]
+        lo, hi = np.searchsorted(t, f.t0, side="left"), np.searchsorted(t, f.t1, side="right")
+        span = xy[np.sort(order[lo:hi])]      # the cells within the face's length, in their own order
+        normal, centre, near = f.angle, f.point(0.5 * (f.t0 + f.t1)), span[:0]
+        for _ in range(s.refine_rounds):     # the band follows the line as its angle is corrected
+            n = np.array([np.cos(normal), np.sin(normal)])
+            near = span[np.abs((span - centre) @ n) <= 2 * s.face_band]
+            if len(near) < 3:
+                break
+            centre = near.mean(axis=0)
+            _, _, vt = np.linalg.svd(near - centre, full_matrices=False)
+            normal = float(np.arctan2(vt[1, 1], vt[1, 0]))
+        return normal, len(near)
+
+
+def directions_off_faces(xy, faces, directions, *, settings=WallSettings(), min_mass):
+    """Directions the faces' own lines show that ``directions`` lack: a tuple of normal angles (radians).
+
+    A wall a few degrees off a much longer one may make no peak of its own in
+    the histogram of plan normals, only a shoulder on the longer one's: its cells
+    then join the longer one's direction, and a band at a fixed offset holds
+    only a short piece of it, so it comes out as a staircase of pieces. Each
+    piece's own line still has the wall's angle. The faces that reach the
+    ceiling (``min_top_coverage`` of their length: walls, not furniture, whose
+    odd angles make no wall) and whose fitted line lies more than ``face_tilt``
+    and ``direction_separation`` off their direction are grouped by that angle
+    (within ``direction_separation``); a group of at least ``min_mass`` cells,
+    ``direction_separation`` or more from every direction, is a direction (the
+    cells' weighted mean angle).
+
+    >>> rng = np.random.default_rng(2)
+    >>> a = np.radians(3.5)       # a wall 3.5 degrees off the x axis, cut into two pieces along direction 90
+    >>> t = rng.uniform(0, 2, 400)
+    >>> xy = np.c_[t * np.cos(a), t * np.sin(a)] + rng.normal(0, 0.003, (400, 2))
+    >>> pieces = [Face(0, np.radians(90.0), np.sin(a) * m, -m - 0.5, -m + 0.5, 1.0, 2.4, 0.1, 1.0, 200)
+    ...           for m in (0.5, 1.5)]        # along u = (-1, 0): t = -x
+    >>> [round(float(np.degrees(d)), 1) for d in directions_off_faces(xy, pieces, (np.radians(90.0),), min_mass=50)]
+    [93.5]
+    """
+    s = settings
+    tol = np.radians(max(s.face_tilt, s.direction_separation))
+    sep = np.radians(s.direction_separation)
+    lines = _FaceLines(xy, s)
+    off = []
+    for f in faces:
+        if f.top_share < s.min_top_coverage:
+            continue
+        normal, count = lines.fit(f)
+        if count >= 3 and _angle_gap(normal, directions[f.direction]) > tol:
+            off.append((float(np.mod(normal, np.pi)), count))
+    found = []
+    for normal, _ in sorted(off, key=lambda o: -o[1]):
+        group = [(a, c) for a, c in off if _angle_gap(a, normal) <= sep]
+        mass = sum(c for _, c in group)
+        doubled = sum(c * np.array([np.cos(2 * a), np.sin(2 * a)]) for a, c in group)
+        mean = float(np.mod(0.5 * np.arctan2(doubled[1], doubled[0]), np.pi))
+        if mass >= min_mass and all(_angle_gap(mean, d) >= sep for d in tuple(directions) + tuple(found)):
+            found.append(mean)
+    return tuple(found)
+
+
 def refine_directions(xy, faces, directions, *, settings=WallSettings()):
     """``directions`` corrected by a line fit through the cells of their long faces.
 
@@ -285,29 +365,14 @@ def refine_directions(xy, faces, directions, *, settings=WallSettings()):
     """
     s = settings
     sums = np.zeros((len(directions), 2))
-    along = {}          # per face angle: the cells' positions along it, sorted, and their order
+    lines = _FaceLines(xy, s)
     for f in faces:
         if f.length < s.refine_length:
             continue
-        if f.angle not in along:
-            t = xy @ f.along
-            order = np.argsort(t, kind="stable")
-            along[f.angle] = (t[order], order)
-        t, order = along[f.angle]
-        lo, hi = np.searchsorted(t, f.t0, side="left"), np.searchsorted(t, f.t1, side="right")
-        span = xy[np.sort(order[lo:hi])]      # the cells within the face's length, in their own order
-        normal, centre, near = f.angle, f.point(0.5 * (f.t0 + f.t1)), span[:0]
-        for _ in range(s.refine_rounds):     # the band follows the line as its angle is corrected
-            n = np.array([np.cos(normal), np.sin(normal)])
-            near = span[np.abs((span - centre) @ n) <= 2 * s.face_band]
-            if len(near) < 3:
-                break
-            centre = near.mean(axis=0)
-            _, _, vt = np.linalg.svd(near - centre, full_matrices=False)
-            normal = float(np.arctan2(vt[1, 1], vt[1, 0]))
-        if len(near) < 3 or _angle_gap(normal, directions[f.direction]) > np.radians(s.direction_tolerance):
+        normal, count = lines.fit(f)
+        if count < 3 or _angle_gap(normal, directions[f.direction]) > np.radians(s.direction_tolerance):
             continue
-        w = f.length * len(near)
+        w = f.length * count
         sums[f.direction] += w * np.array([np.cos(2 * normal), np.sin(2 * normal)])
     out = []
     for k, theta in enumerate(directions):

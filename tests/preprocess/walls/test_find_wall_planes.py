@@ -102,3 +102,22 @@ def test_a_wall_ending_in_a_doorway_runs_on_under_the_lintel_only_to_a_junction(
     xs = sorted(face.point(np.array([face.t0, face.t1]))[:, 0])
     # with a junction, it runs on to within max_face_gap (0.3 m) of it, where the wall stage snaps it on
     assert xs[0] == pytest.approx(0.0, abs=0.05) and end[0] <= xs[1] <= end[1]
+
+
+def test_a_wall_whose_direction_is_only_a_shoulder_of_a_longer_one_s_comes_out_whole(tmp_path):
+    # nonmanhattan seed 2: an interior wall 3.5 degrees off two long exterior walls made no peak of its own among
+    # the plan normals, only a shoulder on theirs; along their direction it came out as a staircase of short
+    # pieces, its door was lost and two rooms ran into one. The pieces' own lines show its angle.
+    from scan2bim.evaluate.evaluate_handoff import evaluate_handoffs
+    from scan2bim.io.write_cloud import write_cloud
+    from scan2bim.pipeline.run_pipeline import run_pipeline
+    from scan2bim.settings import load_settings
+    from scan2bim.simulate.settings import SimulateSettings
+    from scan2bim.simulate.simulate_scan import simulate_scan
+
+    scan = simulate_scan("nonmanhattan", seed=2, settings=SimulateSettings())
+    write_cloud(tmp_path / "cloud.laz", scan.points, station=scan.station)
+    handoff = run_pipeline([tmp_path / "cloud.laz"], settings=load_settings(None), progress=False).handoff
+    scores = evaluate_handoffs(scan.truth, handoff)
+    assert len(handoff.walls) == len(scan.truth.walls)
+    assert scores.walls.completeness >= 0.995 and scores.doors.f1 == 1.0 and scores.rooms.mean_iou >= 0.99
