@@ -42,7 +42,7 @@ from .find_hidden_faces import find_hidden_faces
 from .find_holes import THROUGH, face_points, face_rasters, find_holes
 from .fit_faces import fit_faces
 from .in_threads import largest_first
-from .measure_openings import Measured, measure_opening
+from .measure_openings import Measured, grow_to_minimum, measure_opening
 from .project_to_wall import PlanIndex, WallPoints, project_cells, wall_frame
 from .trace_rays import estimate_sensors, ray_sample, sample_stride, sort_stations, trace_rays
 
@@ -276,6 +276,14 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
                      frame.wall_id, m.u0, m.u1)
             continue
         kind, state = what
+        # the stretch of wall clear of junctions it stands in: its unseen jambs may move out that far at most
+        span = (max([hi for lo, hi in blocked if hi <= m.u0], default=-math.inf),
+                min([lo for lo, hi in blocked if lo >= m.u1], default=math.inf))
+        m = grow_to_minimum(m, settings=settings, span=span)
+        if m.u1 - m.u0 < settings.min_width - 1e-9 or m.v1 - m.v0 < settings.min_height - 1e-9:
+            log.info("wall %s: opening at %.2f-%.2f m cannot reach an opening's size clear of the junctions; left "
+                     "out", frame.wall_id, m.u0, m.u1)
+            continue
         swing = door_swing(near, frame, m.u0, m.u1, settings=settings) if state == "open" else None
         if state == "open" and swing is None and m.shadowed:
             m, swing = _leaf_jamb(near, frame, m, settings)
@@ -451,8 +459,9 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
             unseen, confidence = _unseen_edges(f)
             if unseen:
                 log.warning("wall %s: no station saw the %s edge of the %s at %.2f-%.2f m along it; its size "
-                            "is where the rays through it stopped (it may be larger there%s): check it on site",
-                            frame.wall_id, " and ".join(unseen), f.kind, f.u0, f.u1, _reach(f))
+                            "is where the rays through it stopped, and at least %.2f by %.2f m (it may be larger "
+                            "there%s): check it on site", frame.wall_id, " and ".join(unseen), f.kind, f.u0, f.u1,
+                            settings.min_width, settings.min_height, _reach(f))
             if f.kind == DOOR:
                 doors.append(Opening("D%d" % door_no, DOOR, frame.wall_id, storey.name, position, f.u1 - f.u0,
                                      f.v1, 0.0, confidence=confidence, state=f.state, swing=f.swing,

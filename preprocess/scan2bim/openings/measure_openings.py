@@ -24,7 +24,7 @@ stage takes an exterior wall's thickness from the reveals itself:
 """
 import logging
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -218,6 +218,40 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
     limits = tuple((key, float(bound[key])) for key in unseen if key in bound)
     return Measured(got["u0"], got["u1"], max(0.0, got["v0"]), min(frame.height, got["v1"]), faces,
                     tuple(unseen), shadowed, limits)
+
+
+def grow_to_minimum(measured, *, settings, span=(-math.inf, math.inf)):
+    """``measured`` at least ``min_width`` wide and ``min_height`` high, its unseen edges put out that far.
+
+    A hole is an opening when it is that large or, where edges went unseen, can reach that far
+    (:func:`~.classify_holes.classify_hole`): the smallest opening it can be is the size to report, not the
+    sliver the rays showed. The unseen edges move out evenly, each at most to where the wall's faces resume
+    (its limit) and the jambs within ``span`` (the stretch of wall clear of junctions); seen edges stay.
+
+    >>> from scan2bim.openings.settings import OpeningSettings
+    >>> sliver = Measured(1.0, 1.64, 2.4, 2.46, 1, unseen=("v0",), limits=(("v0", 0.0),))
+    >>> m = grow_to_minimum(sliver, settings=OpeningSettings())
+    >>> round(m.v0, 2), round(m.v1, 2), (m.u0, m.u1)
+    (2.06, 2.46, (1.0, 1.64))
+    """
+    m = measured
+    reach = dict(m.limits)
+    reach["u0"] = max(reach.get("u0", m.u0), span[0])
+    reach["u1"] = min(reach.get("u1", m.u1), span[1])
+    edges = {"u0": m.u0, "u1": m.u1, "v0": m.v0, "v1": m.v1}
+    for low, high, least in (("u0", "u1", settings.min_width), ("v0", "v1", settings.min_height)):
+        short = least - (edges[high] - edges[low])
+        free = [k for k in (low, high) if k in m.unseen]
+        while short > 1e-9 and free:
+            room = {k: max(0.0, (reach.get(k, edges[k]) - edges[k]) * (1.0 if k == high else -1.0)) for k in free}
+            step = min(short / len(free), min(room.values()))
+            for k in free:
+                edges[k] += step if k == high else -step
+            short -= step * len(free)
+            free = [k for k in free if room[k] - step > 1e-9]
+    if edges == {"u0": m.u0, "u1": m.u1, "v0": m.v0, "v1": m.v1}:
+        return m
+    return replace(m, **edges)
 
 
 def _in_shadow(rasters, u0, u1, v0, v1, settings):

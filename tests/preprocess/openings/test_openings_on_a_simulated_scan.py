@@ -61,3 +61,22 @@ def test_on_two_storeys_a_station_s_sensor_is_estimated_on_its_own_storey_only_s
     scores = evaluate_handoffs(truth, replace(truth, windows=tuple(windows), doors=tuple(doors)))
     assert scores.doors.precision == 1.0 and scores.doors.recall == 1.0
     assert scores.windows.precision == 1.0 and scores.windows.recall >= 0.9
+
+
+def test_a_window_seen_only_as_a_sliver_under_its_head_is_reported_at_least_an_opening_s_size(tmp_path):
+    # nonmanhattan seed 5: furniture hid all but the top 6 cm of a window from the one station that saw it; that
+    # sliver, 0.06 m high, failed the hand-off's plausibility check and the whole run was refused
+    from scan2bim.cli.main import main
+    from scan2bim.handoff.read_handoff import read_handoff
+    from scan2bim.handoff.validate_handoff import validate_path
+    from scan2bim.io.write_cloud import write_cloud
+
+    scan = simulate_scan("nonmanhattan", seed=5, settings=SimulateSettings())
+    write_cloud(tmp_path / "cloud.laz", scan.points, station=scan.station)
+    assert main(["-q", "run", str(tmp_path / "cloud.laz"), "-o", str(tmp_path / "out"), "--no-preview"]) == 0
+    assert validate_path(tmp_path / "out") == []
+    settings = OpeningSettings()
+    handoff = read_handoff(tmp_path / "out")
+    assert all(o.width >= settings.min_width - 1e-6 and o.height >= settings.min_height - 1e-6
+               for o in handoff.windows + handoff.doors)
+    assert any("sill" in o.unseen_edges for o in handoff.windows)
