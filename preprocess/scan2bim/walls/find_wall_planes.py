@@ -41,6 +41,10 @@ class Face(PlanLine):
     bottom: float         #: z of its bottom (10th percentile)
     coverage: float       #: share of the length backed by columns
     cells: int
+    #: the face's own line, up to ``face_tilt`` off its direction (its band followed it): the offset is
+    #: ``offset + slope * (t - slope_at)`` along it
+    slope: float = 0.0
+    slope_at: float = 0.0
 
     def point(self, t, offset=None):
         """The plan point at ``t`` along the face (at ``offset`` if given)."""
@@ -209,7 +213,9 @@ def _over_doorways(faces, cols, s):
     for f in faces:
         if f.direction not in lintels:
             lintels[f.direction] = _lintels(cols, f.normal, f.along, s)
-        on_line = lintels[f.direction](f.offset)
+        # the face's own line (its slope): a face a little off its direction drifts off the direction's line
+        reach = max(abs(f.t0 - f.slope_at), abs(f.t1 - f.slope_at)) + s.max_door_gap
+        on_line = lintels[f.direction](f.offset, f.slope, f.slope_at, reach)
         ends = {}
         for end, sign in (("t1", 1.0), ("t0", -1.0)):
             edge = getattr(f, end)
@@ -217,11 +223,11 @@ def _over_doorways(faces, cols, s):
             gaps = np.diff(np.r_[0.0, ahead])
             run = ahead[:np.argmax(gaps > s.max_face_gap)] if (gaps > s.max_face_gap).any() else ahead
             run = run[run <= s.max_door_gap]
-            if not len(run) or lines.near(f.point(np.array([edge])), f.direction)[0]:
+            if not len(run) or lines.near(_on_own_line(f, np.array([edge])), f.direction)[0]:
                 continue            # no lintel runs on, or it ends at a junction already
             # the first of the run's columns within max_face_gap of another face: the junction is reached
             # (the wall stage snaps the end onto it)
-            at = run[lines.near(f.point(edge + sign * run), f.direction)]
+            at = run[lines.near(_on_own_line(f, edge + sign * run), f.direction)]
             if not len(at) or at[0] < s.coverage_step:
                 continue
             lo, hi = sorted((edge, edge + sign * float(at[0])))
@@ -232,6 +238,12 @@ def _over_doorways(faces, cols, s):
             f = replace(f, **ends)
         out.append(f)
     return out
+
+
+def _on_own_line(f, t):
+    """The plan points at ``t`` along face ``f``'s own line (its offset following its slope)."""
+    t = np.asarray(t, dtype=float)
+    return np.multiply.outer(f.offset + f.slope * (t - f.slope_at), f.normal) + np.multiply.outer(t, f.along)
 
 
 class _Lines:
@@ -426,7 +438,8 @@ def _faces_along(cols, sel, k, theta, min_cells, s):
             t0, t1 = float(t[r].min()), float(t[r].max())
             if t1 - t0 < s.min_face_length:
                 continue
-            out.append(_face(cols, sel[r], k, theta, float(np.mean(d[r])), t0, t1, t[r], top_near(centre), s))
+            face = _face(cols, sel[r], k, theta, float(np.mean(d[r])), t0, t1, t[r], top_near(centre), s)
+            out.append(replace(face, slope=slope, slope_at=float(np.mean(t[r]))) if slope else face)
     return out
 
 
@@ -441,9 +454,15 @@ def _lintels(cols, n, u, s, band=None):
     order = np.argsort(d)
     d, t = d[order], (cols.xy[top] @ u)[order]
 
-    def lintel(centre):
-        lo, hi = np.searchsorted(d, [centre - band, centre + band])
-        return np.sort(t[lo:hi])
+    def lintel(centre, slope=0.0, at=0.0, reach=0.0):
+        """``t`` of the columns within ``band`` of the line at offset ``centre`` (``centre + slope (t - at)``,
+        for ``t`` within ``reach`` of ``at``)."""
+        drift = abs(slope) * reach
+        lo, hi = np.searchsorted(d, [centre - band - drift, centre + band + drift])
+        if not slope:
+            return np.sort(t[lo:hi])
+        tt, dd = t[lo:hi], d[lo:hi]
+        return np.sort(tt[np.abs(dd - centre - slope * (tt - at)) <= band])
     return lintel
 
 

@@ -104,10 +104,8 @@ def test_a_wall_ending_in_a_doorway_runs_on_under_the_lintel_only_to_a_junction(
     assert xs[0] == pytest.approx(0.0, abs=0.05) and end[0] <= xs[1] <= end[1]
 
 
-def test_a_wall_whose_direction_is_only_a_shoulder_of_a_longer_one_s_comes_out_whole(tmp_path):
-    # nonmanhattan seed 2: an interior wall 3.5 degrees off two long exterior walls made no peak of its own among
-    # the plan normals, only a shoulder on theirs; along their direction it came out as a staircase of short
-    # pieces, its door was lost and two rooms ran into one. The pieces' own lines show its angle.
+def _nonmanhattan_scores(seed, tmp_path):
+    """The simulated ``nonmanhattan`` scan of ``seed`` run end to end: its truth, hand-off and scores."""
     from scan2bim.evaluate.evaluate_handoff import evaluate_handoffs
     from scan2bim.io.write_cloud import write_cloud
     from scan2bim.pipeline.run_pipeline import run_pipeline
@@ -115,9 +113,26 @@ def test_a_wall_whose_direction_is_only_a_shoulder_of_a_longer_one_s_comes_out_w
     from scan2bim.simulate.settings import SimulateSettings
     from scan2bim.simulate.simulate_scan import simulate_scan
 
-    scan = simulate_scan("nonmanhattan", seed=2, settings=SimulateSettings())
+    scan = simulate_scan("nonmanhattan", seed=seed, settings=SimulateSettings())
     write_cloud(tmp_path / "cloud.laz", scan.points, station=scan.station)
     handoff = run_pipeline([tmp_path / "cloud.laz"], settings=load_settings(None), progress=False).handoff
-    scores = evaluate_handoffs(scan.truth, handoff)
-    assert len(handoff.walls) == len(scan.truth.walls)
+    return scan.truth, handoff, evaluate_handoffs(scan.truth, handoff)
+
+
+def test_a_wall_whose_direction_is_only_a_shoulder_of_a_longer_one_s_comes_out_whole(tmp_path):
+    # nonmanhattan seed 2: an interior wall 3.5 degrees off two long exterior walls made no peak of its own among
+    # the plan normals, only a shoulder on theirs; along their direction it came out as a staircase of short
+    # pieces, its door was lost and two rooms ran into one. The pieces' own lines show its angle.
+    truth, handoff, scores = _nonmanhattan_scores(2, tmp_path)
+    assert len(handoff.walls) == len(truth.walls)
     assert scores.walls.completeness >= 0.995 and scores.doors.f1 == 1.0 and scores.rooms.mean_iou >= 0.99
+
+
+def test_a_wall_half_a_degree_off_its_direction_runs_on_over_its_doorway_along_its_own_line(tmp_path):
+    # nonmanhattan seed 6: a wall 0.47 degrees off the direction it shares with another ends beyond a doorway as
+    # scan lines seen at a grazing angle; 6 m along, they stood 2.5-3 cm off the direction's line, outside the
+    # band the lintel was looked for in, so the wall stopped 0.97 m short of its junction and two rooms ran
+    # into one. The face's own line (its slope) finds them.
+    truth, handoff, scores = _nonmanhattan_scores(6, tmp_path)
+    assert len(handoff.rooms) == len(truth.rooms)
+    assert scores.walls.completeness >= 0.99 and scores.rooms.mean_iou >= 0.99
