@@ -96,7 +96,9 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
     Each edge is measured first on its reveal (a jamb, the sill's top, the
     lintel's soffit: points on one plane inside the wall's thickness), which
     furniture in front of the wall rarely hides; failing that, where the faces'
-    points stop (averaged over both faces where both were scanned), in the
+    points stop (averaged over both faces where both were scanned; where they
+    differ by ``shadow_edge`` or more, the one nearer the opening: the other
+    stopped at a shadow), in the
     rows and columns of the opening (measured twice: first in the hole's,
     which may reach below its sill or above its head). An edge neither shows
     is ``unseen``: it is where the hole's cells that rays crossed or nothing hid
@@ -169,6 +171,10 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
                     reveal[key] = None
         got, unseen = {}, []
         for key, values in edges.items():
+            if values and max(values) - min(values) >= settings.shadow_edge:
+                # the faces disagree by more than noise: one stopped short (a shadow, an open leaf), as no face
+                # reaches into the opening; the edge is the one nearer the opening
+                values = [max(values)] if key in ("u0", "v0") else [min(values)]
             got[key] = reveal[key] if reveal[key] is not None else float(np.mean(values)) if values else coarse[key]
             if reveal[key] is None and not values:
                 unseen.append(key)

@@ -157,3 +157,18 @@ def test_a_sill_whose_face_stops_at_the_opening_stays_measured_there():
     rasters = face_rasters(near, seen, FRAME, settings=OpeningSettings())
     m = measure_opening(near, FRAME, hole, seen, settings=OpeningSettings(), rasters=rasters)
     assert "v0" not in m.unseen and m.v0 <= 0.55
+
+
+def test_where_one_face_stops_short_at_a_shadow_the_jamb_is_the_other_face_s_edge():
+    # a window at 1.0-2.0 m; the right face (n = -0.1) is hidden from 0.85 m to the jamb by an open leaf's shadow:
+    # its points stop 15 cm short, and the mean of the two faces' edges put the jamb 7.5 cm out
+    window = (1.0, 2.0, 0.8, 2.0)
+    u, n, v = _both_faces([window])
+    shadow = (n < 0) & (u > 0.85) & (u < 1.0)
+    u, n, v = u[~shadow], n[~shadow], v[~shadow]
+    rng = np.random.default_rng(8)
+    ru, rv = rng.uniform(1.02, 1.98, 300), rng.uniform(0.82, 1.98, 300)
+    hole = Hole(THROUGH, 1.0, 2.0, 0.8, 2.0, 300, 0.5, seed=(1.0, 2.0, 0.8, 2.0))
+    m = measure_opening(_points(u, n, v), FRAME, hole, WallRays(ru, rv, np.zeros(0), np.zeros(0)),
+                        settings=OpeningSettings())
+    assert abs(m.u0 - 1.0) <= 0.02 and abs(m.u1 - 2.0) <= 0.02
