@@ -97,8 +97,8 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
     lintel's soffit: points on one plane inside the wall's thickness), which
     furniture in front of the wall rarely hides; failing that, where the faces'
     points stop (averaged over both faces where both were scanned; where they
-    differ by ``shadow_edge`` or more, the one nearer the opening: the other
-    stopped at a shadow), in the
+    differ by ``shadow_edge`` and two cells or more, the one nearer the
+    opening: the other stopped at a shadow), in the
     rows and columns of the opening (measured twice: first in the hole's,
     which may reach below its sill or above its head). An edge neither shows
     is ``unseen``: it is where the hole's cells that rays crossed or nothing hid
@@ -171,9 +171,10 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
                     reveal[key] = None
         got, unseen = {}, []
         for key, values in edges.items():
-            if values and max(values) - min(values) >= settings.shadow_edge:
-                # the faces disagree by more than noise: one stopped short (a shadow, an open leaf), as no face
-                # reaches into the opening; the edge is the one nearer the opening
+            if values and max(values) - min(values) >= max(settings.shadow_edge, 2.0 * c):
+                # the faces disagree by more than noise and two cells (a sparse scan's face may stop a cell
+                # short): one stopped at a shadow (an open leaf), as no face reaches into the opening; the edge
+                # is the one nearer the opening
                 values = [max(values)] if key in ("u0", "v0") else [min(values)]
             got[key] = reveal[key] if reveal[key] is not None else float(np.mean(values)) if values else coarse[key]
             if reveal[key] is None and not values:
