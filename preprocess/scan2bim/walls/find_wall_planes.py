@@ -184,6 +184,10 @@ def find_wall_planes(columns, *, ceiling, settings=WallSettings()):
         log.debug("directions %s shown by faces off their own", [round(float(np.degrees(d)), 2) for d in extra])
         directions = directions + extra
         faces = _faces_of(tall, angle, flat, directions, min_cells, s)
+    claimed = _claim_along_faces(tall.xy, angle, flat, faces, directions, s)
+    if claimed is not None:
+        angle = claimed
+        faces = _faces_of(tall, angle, flat, directions, min_cells, s)
     refined = refine_directions(tall.xy, faces, directions, settings=s)
     if refined != directions:
         directions = refined
@@ -264,6 +268,45 @@ class _Lines:
         off = np.abs(points @ self.normals[other].T - self.offsets[other])
         t = points @ self.alongs[other].T
         return ((off <= self.reach) & (t >= self.t0[other]) & (t <= self.t1[other])).any(axis=1)
+
+
+def _claim_along_faces(xy, angle, flat, faces, directions, s):
+    """The cells' normal ``angle`` with those lying on a long face's own line taken as that face's direction, or
+    ``None`` when no cell changes direction.
+
+    A wall a few degrees off the voxel grid has noisy plan normals: a share of its cells lands nearer another
+    direction (one that spread may have made), and those cells make short pieces along it beside the wall,
+    paired into thin slivers. A cell within ``face_band`` of the line fitted through a face at least
+    ``refine_length`` long, within the face's length and ``direction_tolerance`` of its direction, is that
+    face's; longer faces claim first.
+    """
+    out = angle.copy()
+    claimed = np.zeros(len(angle), dtype=bool)
+    tol = np.radians(s.direction_tolerance)
+    lines = _FaceLines(xy, s)
+    moved = False
+    for f in sorted(faces, key=lambda f: -f.length):
+        if f.length < s.refine_length:
+            continue
+        normal, count = lines.fit(f)
+        if count < 3:
+            continue
+        n = np.array([np.cos(normal), np.sin(normal)])
+        d = (xy - f.point(0.5 * (f.t0 + f.t1))) @ n
+        t = xy @ f.along
+        theta = directions[f.direction]
+        on = (flat & ~claimed & (np.abs(d) <= s.face_band) & (t >= f.t0) & (t <= f.t1)
+              & (_angle_gap(angle, theta) <= tol))
+        moved |= bool((on & (_angle_gap(angle, theta) > 0.0)).any())
+        out[on] = theta
+        claimed |= on
+    if not moved:
+        return None
+    # only a change of the nearest direction changes the faces
+    dirs = np.array(directions)
+    before = np.argmin(_angle_gap(angle[:, None], dirs[None, :]), axis=1)
+    after = np.argmin(_angle_gap(out[:, None], dirs[None, :]), axis=1)
+    return out if bool((before != after)[flat].any()) else None
 
 
 def _faces_of(tall, angle, flat, directions, min_cells, s):

@@ -136,3 +136,12 @@ def test_a_wall_half_a_degree_off_its_direction_runs_on_over_its_doorway_along_i
     truth, handoff, scores = _nonmanhattan_scores(6, tmp_path)
     assert len(handoff.rooms) == len(truth.rooms)
     assert scores.walls.completeness >= 0.99 and scores.rooms.mean_iou >= 0.99
+
+
+def test_a_wall_whose_noisy_normals_spread_over_three_directions_comes_out_as_one_wall(tmp_path):
+    # nonmanhattan seed 5: a 6.5 m interior wall 8.4 degrees off the voxel grid had its cells' plan normals spread
+    # over its own direction and two near ones (one made by that spread); the cells nearer those made short
+    # pieces beside the wall, paired into three thin slivers. The cells on its own fitted line are its.
+    truth, handoff, scores = _nonmanhattan_scores(5, tmp_path)
+    assert scores.walls.fragmentation == 1.0
+    assert min(w.width for w in handoff.walls) >= 0.08
