@@ -114,7 +114,9 @@ class OpeningSettings:
     shadow_edge: float = setting(0.1, "An open door without a leaf beside it, whose face stops this far (m) or "
                                  "more outside its cells that rays crossed or nothing hid: a leaf standing where "
                                  "those cells begin is its hinge jamb (the face stopped at the leaf's shadow); a "
-                                 "window's sill or head as far from them in a shadow is unseen (shadow_share).",
+                                 "window's sill or head as far from them in a shadow is unseen (shadow_share); "
+                                 "where the two faces' edges lie this far (and two cells) apart, the one nearer "
+                                 "the opening is the edge.",
                                  low=0.02, high=1.0)
     shadow_share: float = setting(0.5, "A window's sill or head whose face stops at least shadow_edge short of the "
                                   "cells rays crossed, with this share of the cells between in a shadow without "
