@@ -100,7 +100,7 @@ def _storey_walls(points, storey, settings, stages, first_id, sensors=None):
     found = stages.run("find_edge_faces", name, len(faces.faces), find_edge_faces, faces.faces, faces.directions,
                        clean.interior, clean.columns, sensors=sensors, settings=ws)
     kept = stages.run("drop_furniture", name, len(found), drop_furniture, found, floor=storey.floor,
-                      floor_seen=clean.floor_seen, free=clean.ceiling_seen, settings=ws)
+                      floor_seen=clean.floor_seen, free=clean.ceiling_seen, columns=clean.columns, settings=ws)
     route = trace_regions if ws.route == "regions" else pair_faces
     lines = stages.run(route.__name__, name, len(kept), route, kept, clean.free, clean.interior,
                        columns=clean.columns, ceiling_seen=clean.ceiling_seen, settings=ws)

@@ -40,20 +40,36 @@ def _floor_both_sides(face, floor_seen, s):
     return min(sides) >= s.min_floor_share
 
 
-def _other_face_of_a_wall(face, full, free, s):
-    """Whether ``face`` runs a wall's thickness from a full-height face with no free space between them."""
+def _hidden_below(face, g, columns, s):
+    """Whether the full-height face ``g`` was seen, beside ``face``, only above ``face``'s top: fewer than half
+    of ``g``'s columns over ``face``'s stretch reach ``min_face_height`` below that top. Then ``face`` hid the
+    lower part of ``g`` from the scanner: it stands in front of ``g`` (a cabinet), not behind it as the far
+    face of ``g``'s wall."""
+    t = columns.xy @ g.along
+    on = ((np.abs(columns.xy @ g.normal - g.offset) <= s.face_band) & (t >= max(face.t0, g.t0))
+          & (t <= min(face.t1, g.t1)))
+    count = int(np.count_nonzero(on))
+    low = int(np.count_nonzero(on & (columns.bottom < face.top - s.min_face_height)))
+    return count > 0 and low < 0.5 * count
+
+
+def _other_face_of_a_wall(face, full, free, s, columns=None):
+    """Whether ``face`` runs a wall's thickness from a full-height face with no free space between them (and,
+    with ``columns``, did not hide that face's lower part: :func:`_hidden_below`)."""
     from .pair_faces import candidate_pairs
     for g in full:
         if g.direction != face.direction or not (s.min_thickness <= abs(g.offset - face.offset) <= s.max_thickness):
             continue
         if _overlap(face, g) <= 0:
             continue
+        if columns is not None and _hidden_below(face, g, columns, s):
+            continue
         if candidate_pairs([face, g], free, settings=s):
             return True
     return False
 
 
-def drop_furniture(faces, *, floor, floor_seen=None, free=None, settings=WallSettings()):
+def drop_furniture(faces, *, floor, floor_seen=None, free=None, columns=None, settings=WallSettings()):
     """The faces of ``faces`` that are walls, in their order; furniture faces are left out.
 
     Parameters
@@ -71,6 +87,10 @@ def drop_furniture(faces, *, floor, floor_seen=None, free=None, settings=WallSet
         Where the ceiling (or floor) was seen: a face that stops short is
         kept when it is the other face of a full-height face's wall (no free
         space between them): the far face of a wall seen through a door.
+    columns : Columns, optional
+        The storey's voxel columns: a face that stops short is not the
+        other face of a full-height face's wall when that face was seen
+        beside it only above its top (it hid the face: a cabinet in front).
     settings : WallSettings
         ``min_top_coverage``, ``min_short_wall_height``, ``furniture_depth``.
 
@@ -105,7 +125,7 @@ def drop_furniture(faces, *, floor, floor_seen=None, free=None, settings=WallSet
         if is_full_height(f, settings=s):
             kept.append(f)
             continue
-        if free is not None and _other_face_of_a_wall(f, full, free, s):
+        if free is not None and _other_face_of_a_wall(f, full, free, s, columns):
             kept.append(f)
             continue
         if f.top - floor < s.min_short_wall_height:

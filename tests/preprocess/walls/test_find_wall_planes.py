@@ -5,6 +5,8 @@ import pytest
 from scan2bim.walls.clean_storey import clean_storey
 from scan2bim.walls.find_wall_planes import dominant_directions, find_wall_planes
 
+from tests.preprocess.walls.simulated_nonmanhattan import nonmanhattan_scores
+
 
 def _angles_deg(wf):
     return sorted(round(float(np.degrees(d)) % 90.0, 1) for d in wf.directions)
@@ -104,44 +106,29 @@ def test_a_wall_ending_in_a_doorway_runs_on_under_the_lintel_only_to_a_junction(
     assert xs[0] == pytest.approx(0.0, abs=0.05) and end[0] <= xs[1] <= end[1]
 
 
-def _nonmanhattan_scores(seed, tmp_path):
-    """The simulated ``nonmanhattan`` scan of ``seed`` run end to end: its truth, hand-off and scores."""
-    from scan2bim.evaluate.evaluate_handoff import evaluate_handoffs
-    from scan2bim.io.write_cloud import write_cloud
-    from scan2bim.pipeline.run_pipeline import run_pipeline
-    from scan2bim.settings import load_settings
-    from scan2bim.simulate.settings import SimulateSettings
-    from scan2bim.simulate.simulate_scan import simulate_scan
-
-    scan = simulate_scan("nonmanhattan", seed=seed, settings=SimulateSettings())
-    write_cloud(tmp_path / "cloud.laz", scan.points, station=scan.station)
-    handoff = run_pipeline([tmp_path / "cloud.laz"], settings=load_settings(None), progress=False).handoff
-    return scan.truth, handoff, evaluate_handoffs(scan.truth, handoff)
-
-
-def test_a_wall_whose_direction_is_only_a_shoulder_of_a_longer_one_s_comes_out_whole(tmp_path):
+def test_a_wall_whose_direction_is_only_a_shoulder_of_a_longer_one_s_comes_out_whole():
     # nonmanhattan seed 2: an interior wall 3.5 degrees off two long exterior walls made no peak of its own among
     # the plan normals, only a shoulder on theirs; along their direction it came out as a staircase of short
     # pieces, its door was lost and two rooms ran into one. The pieces' own lines show its angle.
-    truth, handoff, scores = _nonmanhattan_scores(2, tmp_path)
+    truth, handoff, scores = nonmanhattan_scores(2)
     assert len(handoff.walls) == len(truth.walls)
     assert scores.walls.completeness >= 0.995 and scores.doors.f1 == 1.0 and scores.rooms.mean_iou >= 0.99
 
 
-def test_a_wall_half_a_degree_off_its_direction_runs_on_over_its_doorway_along_its_own_line(tmp_path):
+def test_a_wall_half_a_degree_off_its_direction_runs_on_over_its_doorway_along_its_own_line():
     # nonmanhattan seed 6: a wall 0.47 degrees off the direction it shares with another ends beyond a doorway as
     # scan lines seen at a grazing angle; 6 m along, they stood 2.5-3 cm off the direction's line, outside the
     # band the lintel was looked for in, so the wall stopped 0.97 m short of its junction and two rooms ran
     # into one. The face's own line (its slope) finds them.
-    truth, handoff, scores = _nonmanhattan_scores(6, tmp_path)
+    truth, handoff, scores = nonmanhattan_scores(6)
     assert len(handoff.rooms) == len(truth.rooms)
     assert scores.walls.completeness >= 0.99 and scores.rooms.mean_iou >= 0.99
 
 
-def test_a_wall_whose_noisy_normals_spread_over_three_directions_comes_out_as_one_wall(tmp_path):
+def test_a_wall_whose_noisy_normals_spread_over_three_directions_comes_out_as_one_wall():
     # nonmanhattan seed 5: a 6.5 m interior wall 8.4 degrees off the voxel grid had its cells' plan normals spread
     # over its own direction and two near ones (one made by that spread); the cells nearer those made short
     # pieces beside the wall, paired into three thin slivers. The cells on its own fitted line are its.
-    truth, handoff, scores = _nonmanhattan_scores(5, tmp_path)
+    truth, handoff, scores = nonmanhattan_scores(5)
     assert scores.walls.fragmentation == 1.0
     assert min(w.width for w in handoff.walls) >= 0.08
