@@ -214,6 +214,8 @@ def _near_fitted(points, index, frame, settings):
     band = wide[np.abs(n_wide) <= frame.half + settings.face_search]
     fit = fit_faces(WallPoints(u[band], n[band], v[band], rows[band]), frame, settings=settings)
     n_wide -= float((fit.start - frame.start) @ frame.normal)
+    if fit.tilt:
+        n_wide -= fit.tilt * (u[wide] - fit.length / 2.0)
     keep = np.flatnonzero(np.abs(n_wide) <= fit.half + settings.swing_reach)
     near = wide[keep]
     return fit, WallPoints(u[near], n_wide[keep], v[near], rows[near])

@@ -32,23 +32,64 @@ log = logging.getLogger(__name__)
 
 
 def _face(n, u, length, nominal, side, settings):
-    """The offset of one face (``side`` +1 left, -1 right) from the points' offsets ``n``, or ``nominal``."""
+    """The offset of one face (``side`` +1 left, -1 right) from the points' offsets ``n``, or ``nominal``; and
+    the points (``n``, ``u``) within ``face_search`` of ``nominal`` it was found among (``None`` for nominal)."""
     lo, hi = sorted((nominal - settings.face_search, nominal + settings.face_search))
     sel = (n >= lo) & (n <= hi) & (n * side > 0)
     pick, along = n[sel], u[sel]
     if len(pick) < settings.min_face_points:
-        return nominal
+        return nominal, None
     edges = np.arange(lo, hi + settings.face_bin, settings.face_bin)
     counts, edges = np.histogram(pick, bins=edges)
     best = int(np.argmax(counts))
     if counts[best] < settings.face_contrast * max(float(np.median(counts)), 1.0):
-        return nominal                      # no plane stands out (an exterior face seen only through openings)
+        return nominal, None                # no plane stands out (an exterior face seen only through openings)
     mode = (edges[best] + edges[best + 1]) / 2.0
     close = np.abs(pick - mode) <= 2.0 * settings.face_bin
     covered = np.unique(np.floor(along[close] / settings.cell)).size * settings.cell
     if covered < settings.face_cover * length:
-        return nominal                      # a plane over a short stretch: a door leaf or a cabinet, not the face
-    return float(np.median(pick[close]))
+        return nominal, None                # a plane over a short stretch: a door leaf or a cabinet, not the face
+    return float(np.median(pick[close])), (pick, along)
+
+
+def _slope(n, u, length, offset, settings):
+    """The slope (dn/du) of the line through one face's points (``n``, ``u``) near ``offset``,
+    and that line's offset at mid-length; ``None`` where too little of the face was seen or the slope exceeds
+    ``face_turn``.
+
+    The line runs through the medians of the face's points (at most ``face_turn_points`` of them, an even
+    sample) in steps of ``face_turn_step`` along the wall
+    (Theil-Sen, which a few steps off the line do not sway); steps whose median lies more than ``face_bin``
+    off it (a closed leaf in its frame, furniture against the face) are left out and the line fitted again.
+    """
+    mid, step = length / 2.0, settings.face_turn_step
+    every = max(1, len(n) // settings.face_turn_points)     # an even sample shows the line as well
+    n, u = n[::every], u[::every]
+    sel = np.abs(n - offset) <= 2.0 * settings.face_bin + np.tan(np.radians(settings.face_turn)) * mid
+    n, u = n[sel], u[sel] - mid
+    if len(n) * every < settings.min_face_points:
+        return None
+    k = np.floor(u / step).astype(np.int64)
+    order = np.lexsort((n, k))              # by step, then by offset: each step's median is in its middle
+    k, r = k[order], n[order]
+    starts = np.flatnonzero(np.r_[True, k[1:] != k[:-1]])
+    counts = np.diff(np.r_[starts, len(k)])
+    centres = (k[starts] + 0.5) * step
+    medians = (r[starts + (counts - 1) // 2] + r[starts + counts // 2]) / 2.0
+    full = counts >= settings.min_edge_points
+    centres, medians = centres[full], medians[full]
+    if len(centres) < 3 or np.ptp(centres) < length / 2.0:
+        return None
+    # Theil-Sen: the median of the slopes between all pairs of steps (as scipy.stats.theilslopes, without the
+    # second it takes to import scipy.stats)
+    i, j = np.triu_indices(len(centres), k=1)
+    slope = float(np.median((medians[j] - medians[i]) / (centres[j] - centres[i])))
+    offset = float(np.median(medians - slope * centres))
+    keep = np.abs(medians - offset - slope * centres) <= settings.face_bin
+    if keep.sum() < 3 or np.ptp(centres[keep]) < length / 2.0:
+        return None
+    slope, offset = (float(x) for x in np.polyfit(centres[keep], medians[keep], 1))
+    return (slope, offset) if abs(slope) <= np.tan(np.radians(settings.face_turn)) else None
 
 
 def fit_faces(near, frame, *, settings):
@@ -59,12 +100,22 @@ def fit_faces(near, frame, *, settings):
     place along the original one). Faces that moved less than ``face_bin`` are
     left as they were.
     """
-    left = _face(near.n, near.u, frame.length, frame.half, 1.0, settings)
-    right = _face(near.n, near.u, frame.length, -frame.half, -1.0, settings)
-    if abs(left - frame.half) < settings.face_bin and abs(right + frame.half) < settings.face_bin:
+    left, left_points = _face(near.n, near.u, frame.length, frame.half, 1.0, settings)
+    right, right_points = _face(near.n, near.u, frame.length, -frame.half, -1.0, settings)
+    # a wall drawn along its direction may run a fraction of a degree off its scanned faces: where both faces'
+    # lines turn alike, by face_bin or more over the wall's half length, the frame turns with them
+    turns = [_slope(*points, frame.length, face, settings)
+             for face, points in ((left, left_points), (right, right_points)) if points is not None]
+    tilt = 0.0
+    if len(turns) == 2 and None not in turns:
+        (a, left_mid), (b, right_mid) = turns
+        if abs(a - b) * frame.length / 2.0 < settings.face_bin and abs(a + b) / 2.0 * frame.length / 2.0 >= settings.face_bin:
+            tilt, left, right = (a + b) / 2.0, left_mid, right_mid
+    if not tilt and abs(left - frame.half) < settings.face_bin and abs(right + frame.half) < settings.face_bin:
         return frame
     if left - right < settings.face_bin:
         return frame
     centre, half = (left + right) / 2.0, (left - right) / 2.0
-    log.debug("wall %s: faces fitted at %+.3f / %+.3f m (nominal +-%.3f m)", frame.wall_id, left, right, frame.half)
-    return replace(frame, start=frame.start + frame.normal * centre, half=half)
+    log.debug("wall %s: faces fitted at %+.3f / %+.3f m (nominal +-%.3f m), turning %.5f", frame.wall_id, left,
+              right, frame.half, tilt)
+    return replace(frame, start=frame.start + frame.normal * centre, half=half, tilt=tilt)

@@ -34,6 +34,9 @@ class WallFrame:
     height: float
     floor: float
     exterior: bool
+    #: how far (m per m along it) the scanned faces turn off the centre-line, about its middle: a point's offset
+    #: from them is ``n - tilt (u - length / 2)`` (set by :func:`~.fit_faces.fit_faces`)
+    tilt: float = 0.0
 
     def plan_point(self, u):
         """The plan point ``u`` metres along the centre-line, as a tuple."""

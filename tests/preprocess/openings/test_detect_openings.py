@@ -323,3 +323,22 @@ def test_run_warns_of_the_wall_behind_a_wardrobe_where_a_window_or_door_may_hide
     assert abs(patch[1] - shadow[0]) <= 0.1 and abs(patch[2] - shadow[1]) <= 0.1 and patch[4] >= top
     (message,) = [r.getMessage() for r in caplog.records if "no station saw" in r.getMessage()]
     assert "W1 at %.2f-" % patch[1] in message and "check on site" in message
+
+
+def test_a_closed_door_in_a_wall_whose_faces_turn_off_its_centre_line_is_found_and_sized():
+    # the wall is drawn along its direction, its scanned faces turn 0.8 degrees off it: 2.7 cm across at the door
+    # near the wall's end, most of its 3 cm recess (nonmanhattan seed 6's closed door was lost, then 10.6 cm narrow)
+    rng = np.random.default_rng(12)
+    hole = (4.0, 4.9, 0.0, 2.1)
+    x, z = np.meshgrid(np.arange(4.005, 4.895, 0.015), np.arange(0.005, 2.09, 0.015))
+    leaf = np.column_stack([x.ravel(), np.full(x.size, HALF - 0.03) + rng.normal(0, 0.002, x.size), z.ravel()])
+    points, station, sensors = _scan([face_grid(1, [hole], rng=rng), face_grid(-1, [hole], rng=rng), leaf])
+    turn = np.radians(0.8)
+    c, s = np.cos(turn), np.sin(turn)
+    xy = points[:, :2] - [2.5, 0.0]
+    points = np.column_stack([2.5 + c * xy[:, 0] - s * xy[:, 1], s * xy[:, 0] + c * xy[:, 1], points[:, 2]])
+    windows, doors = detect_openings(points, [host_wall()], STOREY, station=station, sensors=sensors,
+                                     settings=SETTINGS)
+    assert windows == ()
+    (d,) = doors
+    assert d.state == "closed" and abs(d.width - 0.9) <= 0.03 and abs(d.height - 2.1) <= 0.03
