@@ -9,7 +9,9 @@ within ``face_search`` of its nominal position (its mode on a fine histogram
 across the wall, refined by the median of the points near it); a side with
 too few points, or without a bin ``face_contrast`` times denser than the
 median one, or whose plane covers less than ``face_cover`` of the wall's length
-(a closed door leaf, a cabinet's front), keeps its nominal face.
+(a closed door leaf, a cabinet's front), keeps its nominal face. A wall drawn
+along its direction may run a fraction of a degree off its scanned faces: where
+both faces' lines (:func:`_slope`) turn alike, the frame turns with them.
 
 >>> import numpy as np
 >>> from scan2bim.handoff.model import Wall
@@ -95,10 +97,11 @@ def _slope(n, u, length, offset, settings):
 def fit_faces(near, frame, *, settings):
     """``frame`` moved across and resized so that its faces lie on ``near``'s points: a WallFrame.
 
-    Only the offset across the wall and the half width change (``u`` and ``v``
-    keep their meaning, so openings measured in the fitted frame sit at the same
-    place along the original one). Faces that moved less than ``face_bin`` are
-    left as they were.
+    Only the offset across the wall, the half width and, where both faces turn
+    alike off the centre-line, its ``tilt`` change (``u`` and ``v`` keep their
+    meaning, so openings measured in the fitted frame sit at the same place
+    along the original one). Faces that moved less than ``face_bin`` are left
+    as they were.
     """
     left, left_points = _face(near.n, near.u, frame.length, frame.half, 1.0, settings)
     right, right_points = _face(near.n, near.u, frame.length, -frame.half, -1.0, settings)
