@@ -38,6 +38,8 @@ class OpeningSettings:
                               "nearer than this to their nominal place are left there.", low=0.002, high=0.05)
     face_contrast: float = setting(5.0, "A face is a histogram bin this many times denser than the median bin "
                                    "near it.", low=1.0, high=100.0)
+    face_cover: float = setting(0.5, "... and its points cover at least this share of the wall's length.",
+                                low=0.0, high=1.0)
     face_turn: float = setting(1.0, "Largest angle (degrees) a wall's scanned faces may turn off its centre-line "
                                "and be followed (both faces alike, by face_bin or more over half its length).",
                                low=0.0, high=10.0)
@@ -45,8 +47,6 @@ class OpeningSettings:
                                     "(m) along the wall.", low=0.02, high=5.0)
     face_turn_points: int = setting(5000, "... through at most this many of the face's points (an even sample).",
                                     low=100, high=10**8)
-    face_cover: float = setting(0.5, "... and its points cover at least this share of the wall's length.",
-                                low=0.0, high=1.0)
     min_face_points: int = setting(200, "A side with fewer points near its face keeps its nominal face.",
                                    low=1, high=1000000)
     # trace_rays
