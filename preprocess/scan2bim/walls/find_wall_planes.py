@@ -178,26 +178,27 @@ def find_wall_planes(columns, *, ceiling, settings=WallSettings()):
     directions = dominant_directions(angle[flat], settings=s, min_mass=2 * min_cells)
     if not directions:
         return WallFaces((), ())
-    faces = _faces_of(tall, angle, flat, directions, min_cells, s)
+    lintels = _Lintels(tall)        # sorted once per direction for all the passes below
+    faces = _faces_of(tall, angle, flat, directions, min_cells, lintels, s)
     extra = directions_off_faces(tall.xy, faces, directions, settings=s, min_mass=2 * min_cells)
     if extra:
         log.debug("directions %s shown by faces off their own", [round(float(np.degrees(d)), 2) for d in extra])
         directions = directions + extra
-        faces = _faces_of(tall, angle, flat, directions, min_cells, s)
+        faces = _faces_of(tall, angle, flat, directions, min_cells, lintels, s)
     claimed = _claim_along_faces(tall.xy, angle, flat, faces, directions, s)
     if claimed is not None:
         angle = claimed
-        faces = _faces_of(tall, angle, flat, directions, min_cells, s)
+        faces = _faces_of(tall, angle, flat, directions, min_cells, lintels, s)
     refined = refine_directions(tall.xy, faces, directions, settings=s)
     if refined != directions:
         directions = refined
-        faces = _faces_of(tall, angle, flat, directions, min_cells, s)
-    faces = _over_doorways(faces, tall, s)
+        faces = _faces_of(tall, angle, flat, directions, min_cells, lintels, s)
+    faces = _over_doorways(faces, lintels, s)
     log.debug("%d directions, %d faces", len(directions), len(faces))
     return WallFaces(directions, tuple(faces))
 
 
-def _over_doorways(faces, cols, s):
+def _over_doorways(faces, lintels, s):
     """``faces``, each end that its line's lintel carries on to another face moved there.
 
     Beside a door near a junction the wall may be a stub a few decimetres long,
@@ -213,13 +214,11 @@ def _over_doorways(faces, cols, s):
     if not faces:
         return []
     lines = _Lines(faces, s.max_face_gap)
-    lintels, out = {}, []
+    out = []
     for f in faces:
-        if f.direction not in lintels:
-            lintels[f.direction] = _lintels(cols, f.normal, f.along, s)
         # the face's own line (its slope): a face a little off its direction drifts off the direction's line
         reach = max(abs(f.t0 - f.slope_at), abs(f.t1 - f.slope_at)) + s.max_door_gap
-        on_line = lintels[f.direction](f.offset, f.slope, f.slope_at, reach)
+        on_line = lintels.on(f.angle, f.offset, s.face_band, f.slope, f.slope_at, reach)
         ends = {}
         for end, sign in (("t1", 1.0), ("t0", -1.0)):
             edge = getattr(f, end)
@@ -284,24 +283,19 @@ def _claim_along_faces(xy, angle, flat, faces, directions, s):
     claimed = np.zeros(len(angle), dtype=bool)
     tol = np.radians(s.direction_tolerance)
     lines = _FaceLines(xy, s)
-    moved = False
     for f in sorted(faces, key=lambda f: -f.length):
         if f.length < s.refine_length:
             continue
         normal, count = lines.fit(f)
         if count < 3:
             continue
-        n = np.array([np.cos(normal), np.sin(normal)])
-        d = (xy - f.point(0.5 * (f.t0 + f.t1))) @ n
-        t = xy @ f.along
+        rows = lines.within(f)
+        d = (xy[rows] - f.point(0.5 * (f.t0 + f.t1))) @ np.array([np.cos(normal), np.sin(normal)])
         theta = directions[f.direction]
-        on = (flat & ~claimed & (np.abs(d) <= s.face_band) & (t >= f.t0) & (t <= f.t1)
-              & (_angle_gap(angle, theta) <= tol))
-        moved |= bool((on & (_angle_gap(angle, theta) > 0.0)).any())
+        on = rows[flat[rows] & ~claimed[rows] & (np.abs(d) <= s.face_band)
+                  & (_angle_gap(angle[rows], theta) <= tol)]
         out[on] = theta
-        claimed |= on
-    if not moved:
-        return None
+        claimed[on] = True
     # only a change of the nearest direction changes the faces
     dirs = np.array(directions)
     before = np.argmin(_angle_gap(angle[:, None], dirs[None, :]), axis=1)
@@ -309,7 +303,7 @@ def _claim_along_faces(xy, angle, flat, faces, directions, s):
     return out if bool((before != after)[flat].any()) else None
 
 
-def _faces_of(tall, angle, flat, directions, min_cells, s):
+def _faces_of(tall, angle, flat, directions, min_cells, lintels, s):
     """The faces of the columns ``tall`` along each of ``directions``, sorted by direction, offset and start."""
     dirs = np.array(directions)
     gaps = _angle_gap(angle[:, None], dirs[None, :])
@@ -318,7 +312,7 @@ def _faces_of(tall, angle, flat, directions, min_cells, s):
     faces = []
     for k, theta in enumerate(directions):
         sel = np.flatnonzero(member & (nearest == k))
-        faces.extend(_faces_along(tall, sel, k, theta, min_cells, s))
+        faces.extend(_faces_along(tall, sel, k, theta, min_cells, lintels, s))
     faces.sort(key=lambda f: (f.direction, f.offset, f.t0))
     return faces
 
@@ -330,16 +324,20 @@ class _FaceLines:
         self.xy, self.s = xy, settings
         self.along = {}     # per face angle: the cells' positions along it, sorted, and their order
 
-    def fit(self, f):
-        """The normal angle of the line through face ``f``'s cells and how many cells it holds (< 3: no line)."""
-        s, xy = self.s, self.xy
+    def within(self, f):
+        """The rows of the cells within face ``f``'s length (``t0`` to ``t1`` along it), in their own order."""
         if f.angle not in self.along:
-            t = xy @ f.along
+            t = self.xy @ f.along
             order = np.argsort(t, kind="stable")
             self.along[f.angle] = (t[order], order)
         t, order = self.along[f.angle]
         lo, hi = np.searchsorted(t, f.t0, side="left"), np.searchsorted(t, f.t1, side="right")
-        span = xy[np.sort(order[lo:hi])]      # the cells within the face's length, in their own order
+        return np.sort(order[lo:hi])
+
+    def fit(self, f):
+        """The normal angle of the line through face ``f``'s cells and how many cells it holds (< 3: no line)."""
+        s = self.s
+        span = self.xy[self.within(f)]
         normal, centre, near = f.angle, f.point(0.5 * (f.t0 + f.t1)), span[:0]
         for _ in range(s.refine_rounds):     # the band follows the line as its angle is corrected
             n = np.array([np.cos(normal), np.sin(normal)])
@@ -439,7 +437,7 @@ def refine_directions(xy, faces, directions, *, settings=WallSettings()):
     return tuple(out)
 
 
-def _faces_along(cols, sel, k, theta, min_cells, s):
+def _faces_along(cols, sel, k, theta, min_cells, lintels, s):
     if len(sel) == 0:
         return []
     n = np.array([np.cos(theta), np.sin(theta)])
@@ -454,8 +452,7 @@ def _faces_along(cols, sel, k, theta, min_cells, s):
     peaks = find_peaks(mass, height=min_cells, distance=max(int(s.min_thickness / s.offset_bin * 0.8), 1))
     peaks = peaks[np.argsort(-mass[peaks])]
     free = np.ones(len(sel), dtype=bool)
-    lintel = _lintels(cols, n, u, s)
-    top_near = _lintels(cols, n, u, s, band=max(s.top_search, s.face_band))
+    top_band = max(s.top_search, s.face_band)
     max_slope = np.tan(np.radians(s.face_tilt))
     out = []
     for p in peaks:
@@ -477,36 +474,38 @@ def _faces_along(cols, sel, k, theta, min_cells, s):
             near = free & (np.abs(d - centre - slope * (t - mid)) <= s.face_band)
         free &= ~near
         idx = np.flatnonzero(near)
-        for r in _past_doors([idx[run] for run in _runs(t[idx], s.max_face_gap)], t, lintel(centre), s):
+        lintel = lintels.on(theta, centre, s.face_band)
+        for r in _past_doors([idx[run] for run in _runs(t[idx], s.max_face_gap)], t, lintel, s):
             t0, t1 = float(t[r].min()), float(t[r].max())
             if t1 - t0 < s.min_face_length:
                 continue
-            face = _face(cols, sel[r], k, theta, float(np.mean(d[r])), t0, t1, t[r], top_near(centre), s)
+            face = _face(cols, sel[r], k, theta, float(np.mean(d[r])), t0, t1, t[r], lintels.on(theta, centre, top_band),
+                         s)
             out.append(replace(face, slope=slope, slope_at=float(np.mean(t[r]))) if slope else face)
     return out
 
 
-def _lintels(cols, n, u, s, band=None):
-    """A function giving, for a face line's offset, the sorted ``t`` of the columns on it that reach the ceiling.
+class _Lintels:
+    """The columns that reach the ceiling, sorted by their offset across each direction (once per direction)."""
 
-    "On it" is within ``band`` of the line (``face_band`` by default).
-    """
-    band = s.face_band if band is None else band
-    top = np.flatnonzero(cols.reach)
-    d = cols.xy[top] @ n
-    order = np.argsort(d)
-    d, t = d[order], (cols.xy[top] @ u)[order]
+    def __init__(self, cols):
+        self.xy = cols.xy[np.flatnonzero(cols.reach)]
+        self.sorted = {}        # per direction angle: the columns' offsets, sorted, and their t along it
 
-    def lintel(centre, slope=0.0, at=0.0, reach=0.0):
-        """``t`` of the columns within ``band`` of the line at offset ``centre`` (``centre + slope (t - at)``,
-        for ``t`` within ``reach`` of ``at``)."""
+    def on(self, theta, centre, band, slope=0.0, at=0.0, reach=0.0):
+        """The sorted ``t`` of the columns within ``band`` of the line at offset ``centre`` along direction
+        ``theta`` (``centre + slope (t - at)``, for ``t`` within ``reach`` of ``at``)."""
+        if theta not in self.sorted:
+            d = self.xy @ np.array([np.cos(theta), np.sin(theta)])
+            order = np.argsort(d)
+            self.sorted[theta] = d[order], (self.xy @ np.array([-np.sin(theta), np.cos(theta)]))[order]
+        d, t = self.sorted[theta]
         drift = abs(slope) * reach
         lo, hi = np.searchsorted(d, [centre - band - drift, centre + band + drift])
         if not slope:
             return np.sort(t[lo:hi])
         tt, dd = t[lo:hi], d[lo:hi]
         return np.sort(tt[np.abs(dd - centre - slope * (tt - at)) <= band])
-    return lintel
 
 
 def _bridged(t0, t1, lintel_t, s):
