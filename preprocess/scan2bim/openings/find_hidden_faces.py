@@ -60,7 +60,7 @@ def find_hidden_faces(rasters, *, settings, openings=(), blocked=()):
     """
     cell = rasters.cell
     width, height = _cells(settings.hidden_min_width, cell), _cells(settings.hidden_min_height, cell)
-    unseen = rasters.open_cells & rasters.hidden
+    unseen = rasters.unseen
     size = unseen.shape[0]
     for lo, hi in blocked:
         lo, hi = (min(max(x / cell, 0.0), float(size)) for x in (lo, hi))

@@ -286,6 +286,17 @@ class FaceRasters:
         """Cells no face shows, outside niches: where a hole may be."""
         return ~self.solid & ~self.niche
 
+    @property
+    def unseen(self):
+        """Open cells in a shadow without rays: wall face no station saw."""
+        return self.open_cells & self.hidden
+
+
+def _wall_counts(u, v, frame, shape, cell):
+    """The counts of the (u, v) points on ``frame``'s wall (within its length and height) per cell."""
+    inside = (u >= 0) & (u <= frame.length) & (v >= 0) & (v <= frame.height)
+    return cell_counts(u[inside], v[inside], shape, cell)
+
 
 def face_rasters(near, rays, frame, *, settings, faces=None):
     """The :class:`FaceRasters` of ``frame``'s wall from its points ``near`` and ``rays``
@@ -295,15 +306,9 @@ def face_rasters(near, rays, frame, *, settings, faces=None):
     fu, fv = face_points(near, frame, settings=settings) if faces is None else faces
     counts = cell_counts(fu, fv, shape, cell)
     solid = _close_sparse(counts > 0, counts, settings)
-    cu, cv = rays.u, rays.v
-    inside = (cu >= 0) & (cu <= frame.length) & (cv >= 0) & (cv <= frame.height)
-    through = cell_counts(cu[inside], cv[inside], shape, cell)
-    eu, ev = rays.entry_u, rays.entry_v
-    inside = (eu >= 0) & (eu <= frame.length) & (ev >= 0) & (ev <= frame.height)
-    entries = cell_counts(eu[inside], ev[inside], shape, cell)
-    su, sv = rays.shadow_u, rays.shadow_v
-    inside = (su >= 0) & (su <= frame.length) & (sv >= 0) & (sv <= frame.height)
-    shadows = cell_counts(su[inside], sv[inside], shape, cell)
+    through = _wall_counts(rays.u, rays.v, frame, shape, cell)
+    entries = _wall_counts(rays.entry_u, rays.entry_v, frame, shape, cell)
+    shadows = _wall_counts(rays.shadow_u, rays.shadow_v, frame, shape, cell)
     hidden = _close_sparse(shadows > 0, shadows, settings) & (through == 0) & (entries == 0)
     return FaceRasters(cell, solid, through, entries, hidden, _niche(near, frame, through, shape, settings))
 
@@ -343,7 +348,7 @@ def find_holes(near, rays, frame, *, settings, faces=None, rasters=None):
     if reach > 0 and seeds.any():
         # hidden from every station that looked: a station's rays that went out through a cell and returned
         # nothing saw it open, whatever hid it from the others (asked only where a hole could grow into it)
-        if rays.views and (hidden & open_cells & _grow(seeds, reach)).any():
+        if rays.views and (r.unseen & _grow(seeds, reach)).any():
             hidden &= ~_seen_through(rays.views, shape, settings)
         seeds = ndimage.binary_dilation(seeds, iterations=reach, mask=open_cells & ~hidden)
     labels, count = ndimage.label(seeds)

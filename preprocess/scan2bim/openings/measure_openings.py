@@ -267,7 +267,7 @@ def _in_shadow(rasters, u0, u1, v0, v1, settings):
     c = rasters.cell
     i0, i1 = int(math.floor(u0 / c)) + 1, int(math.ceil(u1 / c)) - 1
     j0, j1 = int(math.floor(v0 / c)), int(math.ceil(v1 / c))
-    cells = (rasters.hidden & rasters.open_cells)[max(0, i0):max(0, i1), max(0, j0):max(0, j1)]
+    cells = rasters.unseen[max(0, i0):max(0, i1), max(0, j0):max(0, j1)]
     return cells.size > 0 and float(cells.mean()) >= settings.shadow_share
 
 
