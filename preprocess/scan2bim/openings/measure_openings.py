@@ -33,6 +33,10 @@ from .project_to_wall import WallPoints
 
 log = logging.getLogger(__name__)
 
+#: per edge, whether the wall's face lies below it (the start jamb and the sill: the face's points stop at their
+#: highest value there) rather than above it (the end jamb and the head)
+_FACE_BELOW = {"u0": True, "u1": False, "v0": True, "v1": False}
+
 
 @dataclass(frozen=True)
 class Measured:
@@ -164,7 +168,7 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
                   "v1": _reveal(v[cols & (v >= vc) & (v <= hv1 + s)], settings)}
         # a reveal lies where the faces stop: faces seen on the hole's side of it (each face that shows the
         # edge) put it inside solid wall, so it is a face's points the thickness band took in, not a jamb
-        for key, upper in (("u0", True), ("u1", False), ("v0", True), ("v1", False)):
+        for key, upper in _FACE_BELOW.items():
             if reveal[key] is not None and edges[key]:
                 past = (min(edges[key]) - reveal[key]) if upper else (reveal[key] - max(edges[key]))
                 if past > settings.reveal_spread:
@@ -175,7 +179,7 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
                 # the faces disagree by more than noise and two cells (a sparse scan's face may stop a cell
                 # short): one stopped at a shadow (an open leaf), as no face reaches into the opening; the edge
                 # is the one nearer the opening
-                values = [max(values)] if key in ("u0", "v0") else [min(values)]
+                values = [max(values)] if _FACE_BELOW[key] else [min(values)]
             got[key] = reveal[key] if reveal[key] is not None else float(np.mean(values)) if values else coarse[key]
             if reveal[key] is None and not values:
                 unseen.append(key)
