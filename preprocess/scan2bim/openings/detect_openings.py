@@ -201,14 +201,21 @@ def _sensor_u(near, frame, seen_by, sensors):
     return along[seen_by]
 
 
-def _near_fitted(points, index, frame, settings):
-    """``frame`` with its faces fitted to the points, and the points near it in that frame.
+def _gather(points, index, frame, settings):
+    """The points of the index cells near ``frame`` in its frame (:func:`.project_cells`), out to where the points
+    of the frame fitted to them can reach (:func:`_fit_near`). This part is memory-bound."""
+    return project_cells(points, frame, index=index,
+                         reach=frame.half + settings.swing_reach + 2.0 * settings.face_search)
+
+
+def _fit_near(cells, frame, settings):
+    """``frame`` with its faces fitted to the points ``cells`` (:func:`_gather`), and the points near it in that
+    frame.
 
     One projection serves both: the fitted frame only moves across the wall
     (by at most ``face_search``), so its points are those of a wider band around the nominal one.
     """
-    u, n, v, rows, wide = project_cells(points, frame, index=index,
-                                        reach=frame.half + settings.swing_reach + 2.0 * settings.face_search)
+    u, n, v, rows, wide = cells
     # positions among the cells' points, taken at once at the end (not first the wide band, then the kept)
     n_wide = n[wide]
     band = wide[np.abs(n_wide) <= frame.half + settings.face_search]
@@ -255,12 +262,38 @@ def _on_the_floor(faces, m, frame, settings):
     return replace(m, v0=0.0)
 
 
-def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
-    faces = face_points(near, frame, settings=settings)
+@dataclass(frozen=True)
+class _Evidence:
+    """What one wall shows without the rays through it (:func:`_wall_evidence`): its fitted frame, its points
+    (WallPoints), their faces' ``(u, v)``, its closed doors (Holes) and the open doors their leaves hide
+    (HiddenDoors)."""
+
+    frame: object
+    near: object
+    faces: tuple
+    closed: tuple
+    hidden_doors: tuple
+
+
+def _wall_evidence(cells, frame, station, sensors, settings):
+    """The :class:`_Evidence` of the wall of ``frame`` from its gathered points ``cells`` (:func:`_gather`);
+    ``sensors`` is a callable giving the sensors (they may still be estimated in another thread)."""
+    fit, near = _fit_near(cells, frame, settings)
+    faces = face_points(near, fit, settings=settings)
+    sensors = sensors()
+    seen_by = None if station is None else np.take(np.asarray(station), near.rows)
+    closed = find_closed_doors(near, _sides(near, fit, seen_by, sensors), fit, settings=settings)
+    hidden = find_hidden_doors(near, fit, sensor_u=_sensor_u(near, fit, seen_by, sensors), settings=settings,
+                               faces=faces)
+    return _Evidence(fit, near, faces, closed, hidden)
+
+
+def _wall_openings(evidence, crossing, walls, settings):
+    """The openings of one wall from its :class:`_Evidence` and the rays through it (``crossing``): a list of
+    :class:`_Found` along it, and the patches of its face no station saw (:func:`.find_hidden_faces`)."""
+    near, frame, faces, closed = evidence.near, evidence.frame, evidence.faces, evidence.closed
     rasters = face_rasters(near, crossing, frame, settings=settings, faces=faces)
     holes = find_holes(near, crossing, frame, settings=settings, rasters=rasters)
-    seen_by = None if station is None else np.take(np.asarray(station), near.rows)
-    closed = find_closed_doors(near, _sides(near, frame, seen_by, sensors), frame, settings=settings)
     blocked = _blocked(frame, walls, walls, settings)
     found = []
     for hole in holes + closed:
@@ -291,8 +324,7 @@ def _wall_openings(near, frame, crossing, walls, station, sensors, settings):
             m, swing = _leaf_jamb(near, frame, m, settings)
         found.append(_Found(frame, kind, state, m.u0, m.u1, m.v0, m.v1, hole.rays, swing,
                             m.unseen, m.limits))
-    sensor_u = _sensor_u(near, frame, seen_by, sensors)
-    for hidden in find_hidden_doors(near, frame, sensor_u=sensor_u, settings=settings, faces=faces):
+    for hidden in evidence.hidden_doors:
         over = [f for f in found if f.u0 < hidden.u1 and f.u1 > hidden.u0]
         if any(f.kind == DOOR and f.u1 - f.u0 >= hidden.u1 - hidden.u0 - settings.leaf_door_slack for f in over):
             continue
@@ -443,14 +475,24 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
         # the rows of the walls' points (None: all of them), indexed without a copy
         wall_rows = _storey_rows(points, low, high, slabs=(storey.floor, storey.ceiling), band=settings.slab_band)
         index = PlanIndex(points, cell=settings.index_cell, rows=wall_rows)
-        # the faces where the points are: openings are measured in these frames, placed on the walls' own lines
-        # (in this thread: gathering is memory-bound, and two threads at it took twice as long as one)
-        fitted, nears = zip(*[_near_fitted(points, index, f, settings) for f in frames])
-        sensors, stations = known.result() if known is not None else ahead()
-        crossings = trace_rays(points, fitted, station=station, sensors=sensors, settings=settings,
-                               extend=settings.max_fragment_gap, pool=pool, stations=stations)
-        found = largest_first(pool, lambda w: _wall_openings(*w, mine, station, sensors, settings),
-                      list(zip(nears, fitted, crossings)), [len(n.u) for n in nears])
+        # the faces where the points are: openings are measured in these frames, placed on the walls' own lines.
+        # The points are gathered in this thread (the work is memory-bound: two threads at it took twice as long
+        # as one); the rest of what each wall shows without rays (its faces fitted, its recesses and leaves) is
+        # worked out in the pool meanwhile, each job waiting for the sensors (their job, queued first, is running)
+        if pool is None:
+            sensors, stations = ahead()
+            evidence = [_wall_evidence(_gather(points, index, f, settings), f, station, lambda: sensors, settings)
+                        for f in frames]
+        else:
+            sensors_of = lambda: known.result()[0]  # noqa: E731
+            pending = [pool.submit(_wall_evidence, _gather(points, index, f, settings), f, station, sensors_of,
+                                   settings) for f in frames]
+            sensors, stations = known.result()
+            evidence = [p.result() for p in pending]
+        crossings = trace_rays(points, [e.frame for e in evidence], station=station, sensors=sensors,
+                               settings=settings, extend=settings.max_fragment_gap, pool=pool, stations=stations)
+        found = largest_first(pool, lambda w: _wall_openings(*w, mine, settings), list(zip(evidence, crossings)),
+                              [len(e.near.u) for e in evidence])
     windows, doors = [], []
     window_no, door_no = first_ids
     hidden = tuple((frame.wall_id,) + patch for frame, (_, patches) in zip(frames, found) for patch in patches)

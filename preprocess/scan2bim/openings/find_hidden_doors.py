@@ -75,7 +75,6 @@ def _leaves(near, frame, depth, settings, ahead=None, tall=None):
     if len(rows) < settings.min_leaf_points:
         return []
     along, ahead_of = near.u[rows], depth[rows]
-    plan = np.column_stack([along, ahead_of])
     # group the points in plan: connected cells of leaf_eps holding at least leaf_cell_points each (column by
     # column; the offsets from the least are not negative: truncation is the floor, the largest the last cell)
     ij, size = [], []
@@ -93,30 +92,42 @@ def _leaves(near, frame, depth, settings, ahead=None, tall=None):
     # labels in their smallest type: a stable sort of small integers is a radix sort
     by_label = np.argsort(labels.astype(np.min_scalar_type(len(sizes))), kind="stable")
     starts = np.r_[0, np.cumsum(sizes)]
-    for k in np.flatnonzero(sizes[1:] >= settings.min_leaf_points) + 1:
-        members = by_label[starts[k]:starts[k + 1]]
-        if ahead_of[members].min() > 2.0 * settings.leaf_gap:
+    groups = np.flatnonzero(sizes[1:] >= settings.min_leaf_points) + 1
+    if not len(groups):
+        return found
+    # each group's nearest and farthest depth, and the sums of its plan points (along from the least, so that
+    # the sums keep their digits) for its centre and covariance: one pass over the points, not one per group
+    depth_sorted = ahead_of[by_label]
+    nearest = np.minimum.reduceat(depth_sorted, starts[groups])
+    farthest = np.maximum.reduceat(depth_sorted, starts[groups])
+    x, y = along - along.min(), ahead_of
+    sums = [np.bincount(labels, weights=w, minlength=len(sizes))[groups] for w in (x, y, x * x, x * y, y * y)]
+    count = sizes[groups].astype(np.float64)
+    for g, k in enumerate(groups):
+        if nearest[g] > 2.0 * settings.leaf_gap:
             continue                                             # not hinged at the face
-        p = plan[members]
-        near_end = p[np.argmin(p[:, 1])]
-        centre = p.mean(axis=0)
-        w, vec = np.linalg.eigh(np.cov((p - centre).T))
+        sx, sy, sxx, sxy, syy = (t[g] for t in sums)
+        n = count[g]
+        centre = np.array([sx / n, sy / n])
+        # the covariance as np.cov takes it (n - 1 in the denominator)
+        cov = np.array([[sxx - sx * sx / n, sxy - sx * sy / n], [sxy - sx * sy / n, syy - sy * sy / n]]) / (n - 1.0)
+        w, vec = np.linalg.eigh(cov)
         axis = vec[:, 1] if vec[1, 1] >= 0 else -vec[:, 1]       # pointing away from the wall
         if math.degrees(math.acos(min(1.0, abs(axis[1])))) > settings.leaf_angle:
             continue
         if math.sqrt(max(w[0], 0.0)) > settings.leaf_spread:
             continue
-        hinge = float(centre[0] - axis[0] * centre[1] / axis[1])
-        length = float((p[:, 1].max()) / axis[1])
-        # the leaf stands from the floor to below the head, with nothing above it
+        hinge = float(centre[0] + along.min() - axis[0] * centre[1] / axis[1])
+        length = float(farthest[g] / axis[1])
+        # the leaf stands from the floor to below the head, with nothing above it: its top is looked for among
+        # the points in front above leaf_high
         if columns is None:         # taken once, when a leaf first gets this far
-            picked = np.flatnonzero(out)
+            picked = np.flatnonzero(out & (near.v >= settings.leaf_high))
             columns = near.u[picked], depth[picked], near.v[picked]
         ahead_u, ahead_depth, ahead_v = columns
         column = np.abs(ahead_u - hinge) <= settings.leaf_box + abs(axis[0]) * length
-        ends = (ahead_depth[column] >= near_end[1]) & (ahead_depth[column] <= p[:, 1].max())
+        ends = (ahead_depth[column] >= nearest[g]) & (ahead_depth[column] <= farthest[g])
         v = np.sort(ahead_v[column][ends])
-        v = v[v >= settings.leaf_high]
         if len(v) == 0:
             continue
         # the leaf's top: where its points stop going up (the ceiling above is not the leaf)
@@ -124,7 +135,7 @@ def _leaves(near, frame, depth, settings, ahead=None, tall=None):
         top = float(v[gaps[0]] if len(gaps) else v[-1])
         if top < settings.door_min_height or top > frame.height - settings.recess_bound:
             continue
-        found.append((hinge, length, top, rows[members], float(axis[0] / axis[1])))
+        found.append((hinge, length, top, rows[by_label[starts[k]:starts[k + 1]]], float(axis[0] / axis[1])))
     return found
 
 
