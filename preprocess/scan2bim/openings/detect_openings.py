@@ -39,7 +39,7 @@ from .door_swing import door_swing
 from .find_closed_doors import find_closed_doors
 from .find_hidden_doors import find_hidden_doors
 from .find_hidden_faces import find_hidden_faces
-from .find_holes import THROUGH, face_points, face_rasters, find_holes
+from .find_holes import THROUGH, face_points, face_rasters, find_holes, on_either_face
 from .fit_faces import fit_faces
 from .in_threads import largest_first
 from .measure_openings import Measured, grow_to_minimum, measure_opening
@@ -265,12 +265,13 @@ def _on_the_floor(faces, m, frame, settings):
 @dataclass(frozen=True)
 class _Evidence:
     """What one wall shows without the rays through it (:func:`_wall_evidence`): its fitted frame, its points
-    (WallPoints), their faces' ``(u, v)``, its closed doors (Holes) and the open doors their leaves hide
+    (WallPoints), which of them lie on its faces (a mask: kept for every wall at once, it takes a byte a point
+    where their ``(u, v)`` would take sixteen), its closed doors (Holes) and the open doors their leaves hide
     (HiddenDoors)."""
 
     frame: object
     near: object
-    faces: tuple
+    on_faces: np.ndarray
     closed: tuple
     hidden_doors: tuple
 
@@ -279,19 +280,21 @@ def _wall_evidence(cells, frame, station, sensors, settings):
     """The :class:`_Evidence` of the wall of ``frame`` from its gathered points ``cells`` (:func:`_gather`);
     ``sensors`` is a callable giving the sensors (they may still be estimated in another thread)."""
     fit, near = _fit_near(cells, frame, settings)
-    faces = face_points(near, fit, settings=settings)
+    on_faces = on_either_face(near, fit, settings=settings)
+    faces = face_points(near, fit, settings=settings, mask=on_faces)
     sensors = sensors()
     seen_by = None if station is None else np.take(np.asarray(station), near.rows)
     closed = find_closed_doors(near, _sides(near, fit, seen_by, sensors), fit, settings=settings)
     hidden = find_hidden_doors(near, fit, sensor_u=_sensor_u(near, fit, seen_by, sensors), settings=settings,
                                faces=faces)
-    return _Evidence(fit, near, faces, closed, hidden)
+    return _Evidence(fit, near, on_faces, closed, hidden)
 
 
 def _wall_openings(evidence, crossing, walls, settings):
     """The openings of one wall from its :class:`_Evidence` and the rays through it (``crossing``): a list of
     :class:`_Found` along it, and the patches of its face no station saw (:func:`.find_hidden_faces`)."""
-    near, frame, faces, closed = evidence.near, evidence.frame, evidence.faces, evidence.closed
+    near, frame, closed = evidence.near, evidence.frame, evidence.closed
+    faces = face_points(near, frame, settings=settings, mask=evidence.on_faces)
     rasters = face_rasters(near, crossing, frame, settings=settings, faces=faces)
     holes = find_holes(near, crossing, frame, settings=settings, rasters=rasters)
     blocked = _blocked(frame, walls, walls, settings)
@@ -404,7 +407,7 @@ def _stations(points, low, high, station, sensors, floor, settings, here=None, w
 
 #: Points taken at a time by the passes over the whole cloud: a chunk's few arrays stay in the cache, where
 #: whole-cloud temporaries would each be read from memory again.
-CHUNK = 1 << 18
+CHUNK = 1 << 15
 
 
 def _storey_rows(points, low, high, *, slabs=(), band=0.0):
@@ -413,7 +416,8 @@ def _storey_rows(points, low, high, *, slabs=(), band=0.0):
     In chunks of ``CHUNK`` points, in one thread (the work is memory-bound: two threads were slower)."""
     parts = []
     for start in range(0, len(points), CHUNK):
-        z = points[start:start + CHUNK, 2]
+        # one strided read of the heights, then contiguous passes (each pass over the strided column took longer)
+        z = np.ascontiguousarray(points[start:start + CHUNK, 2])
         keep = (z >= low) & (z <= high)
         if band > 0.0:
             for h in slabs:
@@ -485,8 +489,13 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
                         for f in frames]
         else:
             sensors_of = lambda: known.result()[0]  # noqa: E731
-            pending = [pool.submit(_wall_evidence, _gather(points, index, f, settings), f, station, sensors_of,
-                                   settings) for f in frames]
+            pending = []
+            for f in frames:
+                # a gathered wall waits in the queue with all its cells' points: at most one a thread waits
+                if len(pending) >= settings.threads:
+                    pending[-settings.threads].result()
+                pending.append(pool.submit(_wall_evidence, _gather(points, index, f, settings), f, station,
+                                           sensors_of, settings))
             sensors, stations = known.result()
             evidence = [p.result() for p in pending]
         crossings = trace_rays(points, [e.frame for e in evidence], station=station, sensors=sensors,

@@ -52,16 +52,12 @@ import numpy as np
 from scipy import ndimage
 
 from .find_holes import RECESS, Hole, cell_counts
+from .row_ends import row_ends
 
 
 def _edge(values, across, cell, upper):
     """The median over rows (``cell`` wide bins of ``across``) of each row's last (``upper``) or first value."""
-    rows = np.floor(across / cell).astype(np.int64)
-    order = np.lexsort((values, rows))
-    values, rows = values[order], rows[order]
-    firsts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
-    lasts = np.r_[firsts[1:], len(rows)] - 1
-    return float(np.median(values[lasts] if upper else values[firsts]))
+    return float(np.median(row_ends(values, across, cell, upper)))
 
 
 def _bounded(face, recess, sl, settings):

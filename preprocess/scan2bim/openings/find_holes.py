@@ -88,10 +88,16 @@ def inside_thickness(n, frame, *, settings):
     return np.abs(n) < frame.half - settings.reveal_margin
 
 
-def face_points(near, frame, *, settings):
-    """``(u, v)`` of ``near``'s points on either face (:func:`face_masks`), to share among a wall's searches."""
+def on_either_face(near, frame, *, settings):
+    """Whether each of ``near``'s points lies on either face (:func:`face_masks`)."""
     left, right = _on_faces(near, frame, settings)
-    faces = left | right
+    return left | right
+
+
+def face_points(near, frame, *, settings, mask=None):
+    """``(u, v)`` of ``near``'s points on either face (:func:`face_masks`; ``mask``: :func:`on_either_face`, if
+    already taken), to share among a wall's searches."""
+    faces = on_either_face(near, frame, settings=settings) if mask is None else mask
     return near.u[faces], near.v[faces]
 
 

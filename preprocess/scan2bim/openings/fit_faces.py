@@ -48,7 +48,8 @@ def _face(n, u, length, nominal, side, settings):
         return nominal, None                # no plane stands out (an exterior face seen only through openings)
     mode = (edges[best] + edges[best + 1]) / 2.0
     close = np.abs(pick - mode) <= 2.0 * settings.face_bin
-    covered = np.unique(np.floor(along[close] / settings.cell)).size * settings.cell
+    # the cells along it holding a point (u >= 0: truncation is the floor; counted without sorting)
+    covered = np.count_nonzero(np.bincount((along[close] / settings.cell).astype(np.int64))) * settings.cell
     if covered < settings.face_cover * length:
         return nominal, None                # a plane over a short stretch: a door leaf or a cabinet, not the face
     return float(np.median(pick[close])), (pick, along)

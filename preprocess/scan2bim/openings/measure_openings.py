@@ -30,6 +30,7 @@ import numpy as np
 
 from .find_holes import THROUGH, face_masks, inside_thickness
 from .project_to_wall import WallPoints
+from .row_ends import row_ends
 
 log = logging.getLogger(__name__)
 
@@ -72,12 +73,7 @@ def _edge(values, across, low, high, upper, settings):
     keep = (values >= low) & (values <= high)
     if keep.sum() < settings.min_edge_points:
         return None
-    values, rows = values[keep], np.floor(across[keep] / settings.cell).astype(np.int64)
-    order = np.lexsort((values, rows))
-    values, rows = values[order], rows[order]
-    firsts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
-    lasts = np.r_[firsts[1:], len(rows)] - 1
-    per_row = values[lasts] if upper else values[firsts]
+    per_row = row_ends(values[keep], across[keep], settings.cell, upper)
     q = settings.edge_row_quantile
     return float(np.quantile(per_row, q if upper else 1.0 - q))
 

@@ -97,7 +97,7 @@ def estimate_sensors(points, station, *, floor, settings, rows=None, weights=Non
         high = np.flatnonzero(z >= np.quantile(z, 0.8))
         picked = high + a if isinstance(mine, slice) else mine[high]
         top = points[picked]
-        weight = None if weights is None else np.asarray(weights, dtype=np.float64)[picked]
+        weight = None if weights is None else np.asarray(weights)[picked].astype(np.float64)   # not all converted
         ij = np.floor(top[:, :2] / settings.sensor_cell).astype(np.int64)
         base = np.array([ij[:, 0].min(), ij[:, 1].min()])
         ij -= base
