@@ -415,6 +415,7 @@ def _storey_rows(points, low, high, *, slabs=(), band=0.0):
     ``slabs`` (the floor and ceiling: the walls' points without the slabs'); ``None`` for all the rows.
     In chunks of ``CHUNK`` points, in one thread (the work is memory-bound: two threads were slower)."""
     parts = []
+    kind = np.int32 if len(points) < 2 ** 31 else np.int64     # 4 bytes a row, not 8
     for start in range(0, len(points), CHUNK):
         # one strided read of the heights, then contiguous passes (each pass over the strided column took longer)
         z = np.ascontiguousarray(points[start:start + CHUNK, 2])
@@ -422,8 +423,8 @@ def _storey_rows(points, low, high, *, slabs=(), band=0.0):
         if band > 0.0:
             for h in slabs:
                 keep &= np.abs(z - h) > band
-        parts.append(np.flatnonzero(keep) + start)
-    rows = np.concatenate(parts) if parts else np.zeros(0, dtype=np.int64)
+        parts.append((np.flatnonzero(keep) + start).astype(kind))
+    rows = np.concatenate(parts) if parts else np.zeros(0, dtype=kind)
     return None if len(rows) == len(points) else rows
 
 
@@ -477,8 +478,9 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
                                   here, weights)
         known = pool.submit(ahead) if pool is not None else None
         # the rows of the walls' points (None: all of them), indexed without a copy
-        wall_rows = _storey_rows(points, low, high, slabs=(storey.floor, storey.ceiling), band=settings.slab_band)
-        index = PlanIndex(points, cell=settings.index_cell, rows=wall_rows)
+        index = PlanIndex(points, cell=settings.index_cell,
+                          rows=_storey_rows(points, low, high, slabs=(storey.floor, storey.ceiling),
+                                            band=settings.slab_band))
         # the faces where the points are: openings are measured in these frames, placed on the walls' own lines.
         # The points are gathered in this thread (the work is memory-bound: two threads at it took twice as long
         # as one); the rest of what each wall shows without rays (its faces fitted, its recesses and leaves) is
@@ -487,6 +489,7 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
             sensors, stations = ahead()
             evidence = [_wall_evidence(_gather(points, index, f, settings), f, station, lambda: sensors, settings)
                         for f in frames]
+            del index
         else:
             sensors_of = lambda: known.result()[0]  # noqa: E731
             pending = []
@@ -496,6 +499,7 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
                     pending[-settings.threads].result()
                 pending.append(pool.submit(_wall_evidence, _gather(points, index, f, settings), f, station,
                                            sensors_of, settings))
+            del index           # its sorted copy of the walls' points is not needed any more
             sensors, stations = known.result()
             evidence = [p.result() for p in pending]
         crossings = trace_rays(points, [e.frame for e in evidence], station=station, sensors=sensors,
