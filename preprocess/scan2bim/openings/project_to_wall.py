@@ -79,7 +79,6 @@ class PlanIndex:
             self.shape = (0, 0)
             self.order = np.zeros(0, dtype=np.int64)
             self.starts = np.zeros(1, dtype=np.int64)
-            self.sorted_xy, self.sorted_z = np.zeros((0, 2)), np.zeros(0)
             return
         cells, lo = [], []
         for k in (0, 1):                      # one column at a time: a 65 M point storey keeps few temporaries
@@ -106,10 +105,6 @@ class PlanIndex:
         kind = np.int32 if len(points) < 2 ** 31 else np.int64   # 4 bytes a row, not 8
         self.order = (order if rows is None else np.asarray(rows)[order]).astype(kind)
         del order
-        # cell by cell (a wall's points are a few contiguous slices, joined into new arrays by near_segment);
-        # whole rows taken at once are faster than each column's fancy index
-        taken = np.take(points, self.order, axis=0)
-        self.sorted_xy, self.sorted_z = taken[:, :2], taken[:, 2]
 
     def _cells(self, x, lo):
         """The cell numbers of coordinates ``x`` (at least ``lo``): floor((x - lo) / cell), one pass each."""
@@ -141,13 +136,14 @@ class PlanIndex:
         key = (ii.ravel() * self.shape[1] + jj.ravel())[dist <= reach + self.cell * 0.7072]
         if not len(key):
             return empty
-        # runs of consecutive cells are one slice of the sorted points
+        # runs of consecutive cells are one slice of the sorted rows
         cut = np.flatnonzero(np.diff(key) != 1) + 1
         spans = list(zip(self.starts[key[np.r_[0, cut]]], self.starts[key[np.r_[cut, len(key)] - 1] + 1]))
         rows = np.concatenate([self.order[i:j] for i, j in spans])
-        xy = np.concatenate([self.sorted_xy[i:j] for i, j in spans])
-        z = np.concatenate([self.sorted_z[i:j] for i, j in spans])
-        return rows, xy, z
+        # whole rows taken at once are faster than each column's fancy index (and no sorted copy of the
+        # storey's points is kept: the walls' cells overlap little)
+        taken = np.take(self.points, rows, axis=0)
+        return rows, taken[:, :2], taken[:, 2]
 
     def rows_in_box(self, x0, y0, x1, y1):
         """Rows of the points in the cells that overlap the plan box (a superset of the box's points)."""

@@ -195,8 +195,8 @@ def ray_sample(points, *, station, settings):
     """The even sample of at most ``ray_points`` of ``points`` that :func:`trace_rays` traces, and the
     station of each of its points: ``(pts, st)``."""
     stride = sample_stride(len(points), settings)
-    # every stride-th row: a strided slice copied, faster than gathering its rows
-    pts = np.ascontiguousarray(points[::stride])
+    # every stride-th row: a view, not a copy (its rows are gathered station by station anyway)
+    pts = points[::stride]
     st = np.zeros(len(pts), dtype=np.int64) if station is None else np.asarray(station)[::stride].astype(np.int64)
     return pts, st
 
