@@ -124,24 +124,62 @@ def _median(values, weights):
     return float(values[order][np.searchsorted(cumulative, 0.5 * cumulative[-1])])
 
 
-class _OnWalls:
-    """Whether points lie on a wall of ``frames`` (within its footprint widened by ``margin``), in plan.
+#: Points taken at a time by :func:`_off_walls`
+CHUNK = 1 << 15
 
-    Each point is tested once, when first asked about: only points that could cast a shadow are.
+#: Plan cell (m) of the raster that decides most points' place on or off the walls at once (:func:`_off_walls`);
+#: the points in cells the zone's edge crosses are tested exactly, so the answer does not depend on it
+ZONE_CELL = 0.02
+
+
+def _off_walls(points, frames, margin):
+    """Whether each of ``points`` lies off every wall of ``frames`` in plan: outside the union of their
+    footprints widened by ``margin`` (:func:`_wall_zone`).
+
+    A raster of ``ZONE_CELL`` cells, turned with the longest wall (so that the walls square to it fill few
+    cells), says it for the points in cells wholly inside a footprint or wholly outside all of them; the
+    points in the cells between are tested on the union itself.
     """
-
-    def __init__(self, points, frames, margin):
-        self.points = points
-        self.known = np.zeros(len(points), dtype=np.int8)        # 0 not tested yet, 1 off the walls, 2 on one
-        self.zone = _wall_zone(frames, margin)
-
-    def off(self, rows):
-        """Whether the points ``rows`` lie off every wall."""
-        new = rows[self.known[rows] == 0]
-        if len(new):
-            on = shapely.contains_xy(self.zone, self.points[new, 0], self.points[new, 1])
-            self.known[new] = np.where(on, 2, 1)
-        return self.known[rows] == 1
+    off = np.ones(len(points), dtype=bool)
+    if not len(points) or not len(frames):
+        return off
+    cell, eps = ZONE_CELL, 1e-9
+    half_diagonal = cell * math.sqrt(0.5)
+    axis = max(frames, key=lambda f: f.length).direction
+    turn = np.array([axis, [-axis[1], axis[0]]])              # plan -> the raster's frame
+    rects = [(turn @ f.start, turn @ f.direction, turn @ f.normal, f.length, f.half + margin) for f in frames]
+    corners = [[a + d * t + n * s * w for t in (0.0, length) for s in (-1.0, 1.0)] for a, d, n, length, w in rects]
+    every = np.concatenate(corners)
+    origin = every.min(axis=0) - cell
+    shape = tuple(int(x) for x in np.floor((every.max(axis=0) + cell - origin) / cell) + 1)
+    inside = np.zeros(shape, dtype=bool)        # a cell wholly inside a footprint
+    near = np.zeros(shape, dtype=bool)          # a cell that may meet a footprint
+    for (a, d, n, length, w), box in zip(rects, corners):
+        box = np.array(box)
+        i0, j0 = np.maximum(np.floor((box.min(axis=0) - origin) / cell).astype(int) - 1, 0)
+        i1, j1 = np.minimum(np.floor((box.max(axis=0) - origin) / cell).astype(int) + 2, shape)
+        cx = (origin[0] + (np.arange(i0, i1) + 0.5) * cell - a[0])[:, None]
+        cy = (origin[1] + (np.arange(j0, j1) + 0.5) * cell - a[1])[None, :]
+        along, across = cx * d[0] + cy * d[1], np.abs(cx * n[0] + cy * n[1])
+        inside[i0:i1, j0:j1] |= ((along - half_diagonal > eps) & (along + half_diagonal < length - eps)
+                                 & (across + half_diagonal < w - eps))
+        gap = np.hypot(np.maximum(np.maximum(-along, along - length), 0.0), np.maximum(across - w, 0.0))
+        near[i0:i1, j0:j1] |= gap <= half_diagonal + eps
+    inside, near = inside.ravel(), near.ravel()
+    edge = []
+    for start in range(0, len(points), CHUNK):    # in chunks: a chunk's temporaries stay in the cache
+        x, y = points[start:start + CHUNK, 0], points[start:start + CHUNK, 1]
+        i = np.floor((x * turn[0, 0] + y * turn[0, 1] - origin[0]) / cell)
+        j = np.floor((x * turn[1, 0] + y * turn[1, 1] - origin[1]) / cell)
+        within = np.flatnonzero((i >= 0) & (i < shape[0]) & (j >= 0) & (j < shape[1]))
+        key = i[within].astype(np.int64) * shape[1] + j[within].astype(np.int64)
+        wholly = inside[key]
+        off[start + within[wholly]] = False
+        edge.append(start + within[near[key] & ~wholly])
+    edge = np.concatenate(edge)
+    if len(edge):
+        off[edge] = ~shapely.contains_xy(_wall_zone(frames, margin), points[edge, 0], points[edge, 1])
+    return off
 
 
 def _stable_order(keys):
@@ -259,11 +297,12 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0, pool=N
         return [WallRays(*(np.zeros(0),) * 6) for _ in frames]
     if stations is None:
         stations = sort_stations(points, station=station, sensors=sensors, settings=settings)
-    on_wall = _OnWalls(stations.pts, frames, settings.face_outside + settings.shadow_gap)
+    # points on the walls cast no shadow (a wall meeting this one hides it from some stations only)
+    off = _off_walls(stations.pts, frames, settings.face_outside + settings.shadow_gap)
     jobs = list(zip(stations.sensors, stations.ids, stations.rel, stations.az))
     # station by station (in threads when a pool is given, the largest first), joined in station order:
     # the same either way
-    one = lambda job: _one_station(*job, frames, on_wall, settings, extend)  # noqa: E731
+    one = lambda job: _one_station(job[0], job[2], job[3], off[job[1]], frames, settings, extend)  # noqa: E731
     per_station = largest_first(pool, one, jobs, [len(job[1]) for job in jobs])
     out = []
     for k in range(len(frames)):
@@ -273,10 +312,10 @@ def trace_rays(points, frames, *, station, sensors, settings, extend=0.0, pool=N
     return out
 
 
-def _one_station(sensor, ids, rel, az, frames, on_wall, settings, extend):
-    """One station's rays at each of ``frames`` (its points' rows ``ids``, offsets ``rel`` from the sensor and
-    azimuths ``az``, sorted by azimuth): per frame the six arrays of :class:`WallRays`, and its view
-    (``None`` unless it looked into an opening of that wall)."""
+def _one_station(sensor, rel, az, off, frames, settings, extend):
+    """One station's rays at each of ``frames`` (its points' offsets ``rel`` from the sensor, azimuths ``az``
+    and whether they lie off the walls, ``off``, sorted by azimuth): per frame the six arrays of
+    :class:`WallRays`, and its view (``None`` unless it looked into an opening of that wall)."""
     out = []
     for f in frames:
         parts = ([], [], [], [], [], [])
@@ -308,9 +347,10 @@ def _one_station(sensor, ids, rel, az, frames, on_wall, settings, extend):
                 entered = (toward < f.half - settings.entry_depth - depth_s) & (toward > -f.half - depth_s)
                 if settings.beyond_margin < 0:
                     entered &= ~beyond
-                # any point between the sensor and the wall (toward it) hides the wall behind it, however far
+                # any point between the sensor and the wall (toward it) hides the wall behind it, however far,
+                # unless it lies on a wall
                 front = ((toward > f.half + settings.shadow_gap - depth_s)
-                         & (toward < min(f.half + settings.shadow_reach - depth_s, 0.0)))
+                         & (toward < min(f.half + settings.shadow_reach - depth_s, 0.0)) & off[i0:i1])
                 pick = beyond | front | entered
                 chunks.append(r)
                 into += int(np.count_nonzero(beyond)) + int(np.count_nonzero(entered))     # disjoint
@@ -322,9 +362,6 @@ def _one_station(sensor, ids, rel, az, frames, on_wall, settings, extend):
                 u = u_s + t * (r[:, :2] @ f.direction)
                 v = sensor[2] + t * r[:, 2] - f.floor
                 keep = (u >= -extend) & (u <= f.length + extend) & (v >= 0.0) & (v <= f.height)
-                # points on the walls cast no shadow; only those whose ray meets this wall are tested
-                shade = keep & ~beyond & ~entered
-                keep[shade] = on_wall.off(ids[i0 + picked[shade]])
                 shadow = keep & ~beyond & ~entered
                 for i, mask in enumerate((keep & beyond, keep & beyond, shadow, shadow, keep & entered,
                                           keep & entered)):

@@ -71,3 +71,30 @@ def test_a_sensor_near_a_wall_is_found_in_a_voxel_reduced_cloud_when_each_voxel_
     assert counts.sum() == len(_scanned_room(sensor))
     found = estimate_sensors(points, None, floor=0.0, settings=OpeningSettings(), weights=counts)[0]
     assert np.hypot(*(found[:2] - sensor[:2])) <= 0.02
+
+
+def test_points_are_told_on_or_off_the_walls_exactly_as_the_walls_footprints_say_even_at_their_edges():
+    # the raster that decides most points at once must agree with the footprints' union everywhere, for walls
+    # square to the longest one and for a wall at a slant, and for points right at the footprints' edges
+    import shapely
+
+    from scan2bim.handoff.model import Wall
+    from scan2bim.openings.project_to_wall import wall_frame
+    from scan2bim.openings.trace_rays import _off_walls, _wall_zone
+
+    rng = np.random.default_rng(11)
+    walls = [Wall("W1", "Level 0", (0.0, 0.0), (8.0, 3.0), 0.2, 2.6), Wall("W2", "Level 0", (8.0, 3.0), (7.0, 6.0), 0.3, 2.6),
+             Wall("W3", "Level 0", (1.0, 4.0), (5.5, 0.7), 0.12, 2.6)]
+    frames = [wall_frame(w, floor=0.0) for w in walls]
+    margin = 0.08
+    anywhere = rng.uniform([-1.0, -1.0, 0.0], [9.0, 7.0, 2.6], (20000, 3))
+    # points on the footprints' long edges, a hair inside and outside
+    f = frames[0]
+    t = rng.uniform(0.0, f.length, 2000)
+    side = rng.choice([-1.0, 1.0], 2000) * (f.half + margin + rng.choice([-1e-7, 0.0, 1e-7], 2000))
+    edges = f.start + t[:, None] * f.direction + side[:, None] * f.normal
+    points = np.vstack([anywhere, np.column_stack([edges, np.ones(2000)])])
+    off = _off_walls(points, frames, margin)
+    expected = ~shapely.contains_xy(_wall_zone(frames, margin), points[:, 0], points[:, 1])
+    assert np.array_equal(off, expected)
+    assert 0 < (~off).sum() < len(points)
