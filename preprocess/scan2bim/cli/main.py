@@ -17,6 +17,11 @@ import sys
 # large preset spent 6-7 s of its 20-22 s in the kernel doing so (1.3 s without them; 13-14 s in all). A
 # user's own NUMPY_MADVISE_HUGEPAGE wins.
 os.environ.setdefault("NUMPY_MADVISE_HUGEPAGE", "0")
+# And one thread for numpy's BLAS (the OpenBLAS its wheels bring), read when it loads: the stages run their own
+# threads (``[openings] threads``), and BLAS's threads on top of them oversubscribe the cores. On a 2-core
+# machine a (2 M, 2) @ (2,) product took 36 ms with BLAS's two threads and 8 ms with one, and the openings stage
+# of the large preset 3.5-4.2 s against 3.0-3.1 s. A user's own OPENBLAS_NUM_THREADS wins.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 from .. import __version__
 from ..errors import Scan2BIMError
