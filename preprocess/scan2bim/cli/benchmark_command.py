@@ -3,8 +3,10 @@
 1. The ``large`` simulator preset (about 15 million points) from file to
    hand-off: seconds per million input points (target < 1 on 2 cores).
 2. The peak memory of that run per input point (target < 200 bytes).
-3. What the openings add to that run: the openings stage's seconds against
-   the other stages' (target <= 25 %).
+3. What the openings add to that run (target <= 25 %): the openings stage's
+   seconds against the rest of the run (its wall time without them: what the
+   openings add to the run time), and, stricter, against the other stages'
+   seconds alone (leaving out start-up, imports and writing).
 
 The large preset runs ``--repeat`` times (default 3), and (1) and (3) are
 the medians: on a shared machine one run may be twice as slow as the next.
@@ -83,6 +85,17 @@ def stage_seconds(table):
             continue
         out[parts[0]] = out.get(parts[0], 0.0) + seconds
     return out
+
+
+def openings_shares(runs):
+    """What the openings add, in per cent, run by run (``runs``: ``(seconds, peak, openings, other stages)``):
+    to the rest of the run's wall time, and to the other stages' seconds alone.
+
+    >>> openings_shares([(20.0, 0, 4.0, 10.0)])
+    ([25.0], [40.0])
+    """
+    kept = [r for r in runs if r[0] > r[2] and r[3] > 0]
+    return [100.0 * r[2] / (r[0] - r[2]) for r in kept], [100.0 * r[2] / r[3] for r in kept]
 
 
 def _points_in(path):
@@ -182,10 +195,12 @@ def run(args):
     print("(1) large preset: %d points in %.1f s = %.2f s per million points%s (target < 1.0)"
           % (n, seconds, seconds / n * 1e6, of))
     print("(2) peak memory %.0f MB = %.0f bytes per input point (target < 200)" % (peak / 2**20, peak / n))
-    shares = [100.0 * r[2] / r[3] for r in runs if r[3] > 0]
-    if shares:
-        print("(3) openings add %.0f %% to the other stages' time%s; runs: %s (target <= 25 %%)"
-              % (statistics.median(shares), of, ", ".join("%.0f %%" % x for x in shares)))
+    of_run, of_stages = openings_shares(runs)
+    if of_run:
+        print("(3) openings add %.0f %% to the run time%s (the run's wall time without them); runs: %s "
+              "(target <= 25 %%)" % (statistics.median(of_run), of, ", ".join("%.0f %%" % x for x in of_run)))
+        print("    and %.0f %% to the other stages' time alone%s (start-up, imports and writing left out); runs: %s"
+              % (statistics.median(of_stages), of, ", ".join("%.0f %%" % x for x in of_stages)))
     if args.skip_tiled:
         return 0
     tiled = work / "tiled.las"

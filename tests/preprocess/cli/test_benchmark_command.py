@@ -69,3 +69,13 @@ def test_a_large_scan_simulated_before_a_simulator_change_is_simulated_again(tmp
     manifest["settings"]["simulate"] = older
     (folder / "truth" / "manifest.json").write_text(json.dumps(manifest))
     assert not _simulated_here(folder, 1)
+
+
+def test_the_openings_share_is_taken_of_the_run_without_them_and_more_strictly_of_the_other_stages_alone():
+    from scan2bim.cli.benchmark_command import openings_shares
+
+    # a 20 s run whose openings took 4 s and its other stages 12 s (4 s went to start-up, imports and writing)
+    of_run, of_stages = openings_shares([(20.0, 0, 4.0, 12.0), (10.0, 0, 2.0, 6.0)])
+    assert of_run == pytest.approx([25.0, 25.0])
+    assert of_stages == pytest.approx([100.0 / 3.0, 100.0 / 3.0])
+    assert openings_shares([(5.0, 0, 5.0, 0.0)]) == ([], [])      # a run that timed nothing else says nothing
