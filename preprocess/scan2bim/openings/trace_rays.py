@@ -127,9 +127,11 @@ def _median(values, weights):
 #: Points taken at a time by :func:`_off_walls`
 CHUNK = 1 << 15
 
-#: Plan cell (m) of the raster that decides most points' place on or off the walls at once (:func:`_off_walls`);
-#: the points in cells the zone's edge crosses are tested exactly, so the answer does not depend on it
+#: Plan cell (m) of the raster that decides most points' place on or off the walls at once (:func:`_off_walls`),
+#: coarser where the walls spread so far that it would have more than ZONE_CELLS cells; the points in cells the
+#: zone's edge crosses are tested exactly, so the answer does not depend on either
 ZONE_CELL = 0.02
+ZONE_CELLS = 4_000_000
 
 
 def _off_walls(points, frames, margin):
@@ -143,13 +145,14 @@ def _off_walls(points, frames, margin):
     off = np.ones(len(points), dtype=bool)
     if not len(points) or not len(frames):
         return off
-    cell, eps = ZONE_CELL, 1e-9
-    half_diagonal = cell * math.sqrt(0.5)
+    eps = 1e-9
     axis = max(frames, key=lambda f: f.length).direction
     turn = np.array([axis, [-axis[1], axis[0]]])              # plan -> the raster's frame
     rects = [(turn @ f.start, turn @ f.direction, turn @ f.normal, f.length, f.half + margin) for f in frames]
     corners = [[a + d * t + n * s * w for t in (0.0, length) for s in (-1.0, 1.0)] for a, d, n, length, w in rects]
     every = np.concatenate(corners)
+    cell = max(ZONE_CELL, math.sqrt(float(np.prod(np.ptp(every, axis=0) + 2 * ZONE_CELL)) / ZONE_CELLS))
+    half_diagonal = cell * math.sqrt(0.5)
     origin = every.min(axis=0) - cell
     shape = tuple(int(x) for x in np.floor((every.max(axis=0) + cell - origin) / cell) + 1)
     inside = np.zeros(shape, dtype=bool)        # a cell wholly inside a footprint

@@ -1,5 +1,6 @@
 """Rays through wall planes and sensor positions estimated from the points."""
 import numpy as np
+import pytest
 
 from scan2bim.openings.settings import OpeningSettings
 from scan2bim.openings.trace_rays import estimate_sensors
@@ -73,15 +74,20 @@ def test_a_sensor_near_a_wall_is_found_in_a_voxel_reduced_cloud_when_each_voxel_
     assert np.hypot(*(found[:2] - sensor[:2])) <= 0.02
 
 
-def test_points_are_told_on_or_off_the_walls_exactly_as_the_walls_footprints_say_even_at_their_edges():
+@pytest.mark.parametrize("cells", [4_000_000, 2_000])     # the raster's usual fine cells, and coarse ones
+def test_points_are_told_on_or_off_the_walls_exactly_as_the_walls_footprints_say_even_at_their_edges(cells,
+                                                                                                   monkeypatch):
     # the raster that decides most points at once must agree with the footprints' union everywhere, for walls
     # square to the longest one and for a wall at a slant, and for points right at the footprints' edges
     import shapely
 
     from scan2bim.handoff.model import Wall
     from scan2bim.openings.project_to_wall import wall_frame
+    from scan2bim.openings import trace_rays
     from scan2bim.openings.trace_rays import _off_walls, _wall_zone
 
+    # walls spread wide get a coarser raster (more points tested exactly): the answer must be the same
+    monkeypatch.setattr(trace_rays, "ZONE_CELLS", cells)
     rng = np.random.default_rng(11)
     walls = [Wall("W1", "Level 0", (0.0, 0.0), (8.0, 3.0), 0.2, 2.6), Wall("W2", "Level 0", (8.0, 3.0), (7.0, 6.0), 0.3, 2.6),
              Wall("W3", "Level 0", (1.0, 4.0), (5.5, 0.7), 0.12, 2.6)]
