@@ -153,9 +153,12 @@ def _open(mask, cells):
 
 def _enclosed(mask):
     """The cells off ``mask`` that ``mask`` surrounds (not connected to the raster's border)."""
-    labels, _ = ndimage.label(~mask)
-    border = np.unique(np.concatenate([labels[0], labels[-1], labels[:, 0], labels[:, -1]]))
-    return (labels > 0) & ~np.isin(labels, border)
+    labels, count = ndimage.label(~mask)
+    enclosed = np.ones(count + 1, dtype=bool)     # by label: 0 is the mask itself, and the border's are open
+    enclosed[0] = False
+    for edge in (labels[0], labels[-1], labels[:, 0], labels[:, -1]):
+        enclosed[edge] = False
+    return enclosed[labels]
 
 
 def _close_sparse(solid, counts, settings):
