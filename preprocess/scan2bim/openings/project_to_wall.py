@@ -3,7 +3,7 @@
 A wall's frame puts ``u`` along its centre-line (0 at its start, its length at
 its end), ``n`` across it (positive to the left of start->end, 0 on the
 centre-line, the faces at ±width/2) and ``v`` up from the level's floor.
-:class:`PlanIndex` sorts a storey's points into plan cells once, so that each
+:class:`PlanIndex` sorts a storey's rows by plan cell once, so that each
 wall gathers only the points near it.
 
 >>> import numpy as np
