@@ -179,17 +179,18 @@ def find_wall_planes(columns, *, ceiling, settings=WallSettings()):
     if not directions:
         return WallFaces((), ())
     lintels = _Lintels(tall)        # sorted once per direction for all the passes below
+    lines = _FaceLines(tall.xy, s)  # the cells sorted along each face angle, once for the three fits below
     faces = _faces_of(tall, angle, flat, directions, min_cells, lintels, s)
-    extra = directions_off_faces(tall.xy, faces, directions, settings=s, min_mass=2 * min_cells)
+    extra = directions_off_faces(tall.xy, faces, directions, settings=s, min_mass=2 * min_cells, lines=lines)
     if extra:
         log.debug("directions %s shown by faces off their own", [round(float(np.degrees(d)), 2) for d in extra])
         directions = directions + extra
         faces = _faces_of(tall, angle, flat, directions, min_cells, lintels, s)
-    claimed = _claim_along_faces(tall.xy, angle, flat, faces, directions, s)
+    claimed = _claim_along_faces(tall.xy, angle, flat, faces, directions, s, lines)
     if claimed is not None:
         angle = claimed
         faces = _faces_of(tall, angle, flat, directions, min_cells, lintels, s)
-    refined = refine_directions(tall.xy, faces, directions, settings=s)
+    refined = refine_directions(tall.xy, faces, directions, settings=s, lines=lines)
     if refined != directions:
         directions = refined
         faces = _faces_of(tall, angle, flat, directions, min_cells, lintels, s)
@@ -269,7 +270,7 @@ class _Lines:
         return ((off <= self.reach) & (t >= self.t0[other]) & (t <= self.t1[other])).any(axis=1)
 
 
-def _claim_along_faces(xy, angle, flat, faces, directions, s):
+def _claim_along_faces(xy, angle, flat, faces, directions, s, lines):
     """The cells' normal ``angle`` with those lying on a long face's own line taken as that face's direction, or
     ``None`` when no cell changes direction.
 
@@ -277,12 +278,11 @@ def _claim_along_faces(xy, angle, flat, faces, directions, s):
     direction (one that spread may have made), and those cells make short pieces along it beside the wall,
     paired into thin slivers. A cell within ``face_band`` of the line fitted through a face at least
     ``refine_length`` long, within the face's length and ``direction_tolerance`` of its direction, is that
-    face's; longer faces claim first.
+    face's; longer faces claim first. ``lines`` is a :class:`_FaceLines` of ``xy``.
     """
     out = angle.copy()
     claimed = np.zeros(len(angle), dtype=bool)
     tol = np.radians(s.direction_tolerance)
-    lines = _FaceLines(xy, s)
     for f in sorted(faces, key=lambda f: -f.length):
         if f.length < s.refine_length:
             continue
@@ -350,7 +350,7 @@ class _FaceLines:
         return normal, len(near)
 
 
-def directions_off_faces(xy, faces, directions, *, settings=WallSettings(), min_mass):
+def directions_off_faces(xy, faces, directions, *, settings=WallSettings(), min_mass, lines=None):
     """Directions the faces' own lines show that ``directions`` lack: a tuple of normal angles (radians).
 
     A wall a few degrees off a much longer one may make no peak of its own in
@@ -363,7 +363,8 @@ def directions_off_faces(xy, faces, directions, *, settings=WallSettings(), min_
     and ``direction_separation`` off their direction are grouped by that angle
     (within ``direction_separation``); a group of at least ``min_mass`` cells,
     ``direction_separation`` or more from every direction, is a direction (the
-    cells' weighted mean angle).
+    cells' weighted mean angle). ``lines`` (a :class:`_FaceLines` of ``xy``, if one is
+    shared with other fits) keeps the cells sorted along each face angle.
 
     >>> rng = np.random.default_rng(2)
     >>> a = np.radians(3.5)       # a wall 3.5 degrees off the x axis, cut into two pieces along direction 90
@@ -377,7 +378,7 @@ def directions_off_faces(xy, faces, directions, *, settings=WallSettings(), min_
     s = settings
     tol = np.radians(max(s.face_tilt, s.direction_separation))
     sep = np.radians(s.direction_separation)
-    lines = _FaceLines(xy, s)
+    lines = _FaceLines(xy, s) if lines is None else lines
     off = []
     for f in faces:
         if f.top_share < s.min_top_coverage:
@@ -396,7 +397,7 @@ def directions_off_faces(xy, faces, directions, *, settings=WallSettings(), min_
     return tuple(found)
 
 
-def refine_directions(xy, faces, directions, *, settings=WallSettings()):
+def refine_directions(xy, faces, directions, *, settings=WallSettings(), lines=None):
     """``directions`` corrected by a line fit through the cells of their long faces.
 
     The histogram of plan normals gives each dominant direction to within the
@@ -406,7 +407,7 @@ def refine_directions(xy, faces, directions, *, settings=WallSettings()):
     least squares) through the cells of its faces at least ``refine_length``
     long. A direction with no such face is kept as it was. A direction is
     turned, never flipped: one near 0 may become slightly negative, so that its
-    faces keep the sign of their offsets.
+    faces keep the sign of their offsets. ``lines`` is as for :func:`directions_off_faces`.
 
     >>> rng = np.random.default_rng(3)
     >>> t = rng.uniform(0, 6, 300)
@@ -418,7 +419,7 @@ def refine_directions(xy, faces, directions, *, settings=WallSettings()):
     """
     s = settings
     sums = np.zeros((len(directions), 2))
-    lines = _FaceLines(xy, s)
+    lines = _FaceLines(xy, s) if lines is None else lines
     for f in faces:
         if f.length < s.refine_length:
             continue
