@@ -44,7 +44,7 @@ from .fit_faces import fit_faces
 from .in_threads import largest_first
 from .measure_openings import Measured, grow_to_minimum, measure_opening
 from .project_to_wall import PlanIndex, WallPoints, project_cells, wall_frame
-from .trace_rays import estimate_sensors, ray_sample, sample_stride, sort_stations, trace_rays
+from .trace_rays import CHUNK, estimate_sensors, ray_sample, sample_stride, sort_stations, trace_rays
 
 log = logging.getLogger(__name__)
 
@@ -405,11 +405,6 @@ def _stations(points, low, high, station, sensors, floor, settings, here=None, w
     return sensors, sort_stations(points, station=station, sensors=sensors, settings=settings, sample=sample)
 
 
-#: Points taken at a time by the passes over the whole cloud: a chunk's few arrays stay in the cache, where
-#: whole-cloud temporaries would each be read from memory again.
-CHUNK = 1 << 15
-
-
 def _storey_rows(points, low, high, *, slabs=(), band=0.0):
     """The rows of ``points`` from height ``low`` to ``high`` farther than ``band`` from every height in
     ``slabs`` (the floor and ceiling: the walls' points without the slabs'); ``None`` for all the rows.
@@ -499,7 +494,7 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
                     pending[-settings.threads].result()
                 pending.append(pool.submit(_wall_evidence, _gather(points, index, f, settings), f, station,
                                            sensors_of, settings))
-            del index           # its sorted copy of the walls' points is not needed any more
+            del index           # its sorted rows are not needed any more
             sensors, stations = known.result()
             evidence = [p.result() for p in pending]
         crossings = trace_rays(points, [e.frame for e in evidence], station=station, sensors=sensors,

@@ -100,7 +100,8 @@ def _leaves(near, frame, depth, settings, ahead=None, tall=None):
     depth_sorted = ahead_of[by_label]
     nearest = np.minimum.reduceat(depth_sorted, starts[groups])
     farthest = np.maximum.reduceat(depth_sorted, starts[groups])
-    x, y = along - along.min(), ahead_of
+    least = along.min()
+    x, y = along - least, ahead_of
     sums = [np.bincount(labels, weights=w, minlength=len(sizes))[groups] for w in (x, y, x * x, x * y, y * y)]
     count = sizes[groups].astype(np.float64)
     for g, k in enumerate(groups):
@@ -117,7 +118,7 @@ def _leaves(near, frame, depth, settings, ahead=None, tall=None):
             continue
         if math.sqrt(max(w[0], 0.0)) > settings.leaf_spread:
             continue
-        hinge = float(centre[0] + along.min() - axis[0] * centre[1] / axis[1])
+        hinge = float(centre[0] + least - axis[0] * centre[1] / axis[1])
         length = float(farthest[g] / axis[1])
         # the leaf stands from the floor to below the head, with nothing above it: its top is looked for among
         # the points in front above leaf_high

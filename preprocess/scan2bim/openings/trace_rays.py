@@ -124,7 +124,9 @@ def _median(values, weights):
     return float(values[order][np.searchsorted(cumulative, 0.5 * cumulative[-1])])
 
 
-#: Points taken at a time by :func:`_off_walls`
+#: Points taken at a time by the passes over the whole cloud (:func:`_off_walls`, and the storey's rows in
+#: :mod:`.detect_openings`): a chunk's few arrays stay in the cache, where whole-cloud temporaries would each
+#: be read from memory again
 CHUNK = 1 << 15
 
 #: Plan cell (m) of the raster that decides most points' place on or off the walls at once (:func:`_off_walls`),
