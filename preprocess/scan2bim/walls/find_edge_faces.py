@@ -86,9 +86,10 @@ def _edge_face(k, theta, centre, t0, t1, columns, tall, interior, faces, s):
     """The face at the columns standing along the edge ``centre`` (``t0..t1``), or ``None``.
 
     The columns are looked for from ``edge_search / 2`` inside the edge to
-    ``edge_search`` beyond it: the wall stands at the end of the seen ceiling,
-    furniture stands in front of it, so the face lies at the ``edge_quantile``
-    of their depths outwards.
+    ``edge_reach`` beyond it: the wall stands at the end of the seen ceiling,
+    or beyond it where the ceiling far from the station was seen too thinly to
+    reach it, and furniture stands in front of it, so the face lies at the
+    ``edge_quantile`` of their depths outwards.
     """
     n = np.array([np.cos(theta), np.sin(theta)])
     u = np.array([-np.sin(theta), np.cos(theta)])
@@ -97,7 +98,7 @@ def _edge_face(k, theta, centre, t0, t1, columns, tall, interior, faces, s):
         return None
     xy = columns.xy[tall]
     cd, ct = (xy @ n - centre) * out, xy @ u
-    near = (cd >= -s.edge_search / 2) & (cd <= s.edge_search) & (ct >= t0) & (ct <= t1)
+    near = (cd >= -s.edge_search / 2) & (cd <= s.edge_reach) & (ct >= t0) & (ct <= t1)
     if near.sum() < s.edge_min_columns * (t1 - t0):
         return None
     if np.mean(_on_faces(xy[near], faces, s)) > 0.5:      # the columns are a wall found already (an angled one)
@@ -129,7 +130,7 @@ def find_edge_faces(faces, directions, interior, columns, *, sensors=None, setti
     settings : WallSettings
         ``edge_faces`` (only ``"always"`` adds faces: :func:`~scan2bim.walls.adapt_settings.adapt_settings`
         turns the default ``"sparse"`` into it for a sparse scan), ``edge_min_length``,
-        ``edge_search``, ``edge_min_columns`` (per metre), ``edge_outside``,
+        ``edge_search``, ``edge_reach``, ``edge_min_columns`` (per metre), ``edge_outside``,
         ``edge_outside_share``, ``max_face_gap``,
         ``max_thickness``, ``coverage_step``, ``min_column_bins``.
 

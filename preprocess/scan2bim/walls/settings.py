@@ -113,8 +113,11 @@ class WallSettings:
                               choices=("sparse", "always", "never"))
     edge_min_length: float = setting(2.0, "Shortest stretch (m) of the footprint's edge taken as a face.",
                                      low=0.1, high=50.0)
-    edge_search: float = setting(0.4, "Columns within this distance (m) of the edge support it; the face "
-                                 "lies at their median offset.", low=0.01, high=2.0)
+    edge_search: float = setting(0.4, "Columns from half this distance (m) inside the edge outwards support it "
+                                 "(a ragged edge spreads this far).", low=0.01, high=2.0)
+    edge_reach: float = setting(1.0, "... up to this distance (m) beyond it: far from the station the ceiling "
+                                "is seen too thinly to reach the wall, which stands beyond its seen end.",
+                                low=0.01, high=5.0)
     edge_min_columns: float = setting(3.0, "Fewest supporting columns per metre of edge.", low=0.1, high=100.0)
     edge_quantile: float = setting(0.8, "The face lies at this quantile of those columns' depths outwards (the "
                                    "wall behind the furniture standing along it).", low=0.0, high=1.0)

@@ -65,3 +65,11 @@ def test_only_the_rooms_a_sensor_stood_in_are_searched():
     cols = _columns(np.r_[_far_wall(7.95, rng, furniture=False), _far_wall(18.95, rng, furniture=False)])
     found = find_edge_faces((NEAR_WALL,), (0.0,), room, cols, sensors=np.array([[2.0, 2.0, 0.0]]), settings=ALWAYS)
     assert [round(f.offset) for f in found[1:]] == [8]
+
+
+def test_a_far_wall_beyond_the_end_of_the_thinly_seen_ceiling_is_found_behind_its_cabinets():
+    room = Raster(0.0, 0.0, 0.1, np.ones((74, 40), dtype=bool))          # the ceiling seen only up to x = 7.4
+    found = find_edge_faces((NEAR_WALL,), (0.0,), room, _columns(_far_wall(8.05, np.random.default_rng(4))),
+                            settings=ALWAYS)
+    (face,) = found[1:]
+    assert abs(face.offset - 8.05) < 0.06 and face.length > 3.5
