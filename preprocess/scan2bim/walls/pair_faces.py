@@ -145,7 +145,7 @@ def candidate_pairs(faces, free, *, settings=WallSettings(), whole_cells=False):
     return out
 
 
-def pair_faces(faces, free, interior, *, columns=None, ceiling_seen=None, settings=WallSettings()):
+def pair_faces(faces, free, interior, *, columns=None, ceiling_seen=None, sensors=None, settings=WallSettings()):
     """Walls (:class:`WallLine`, centre-lines and widths) from the wall ``faces`` of a storey.
 
     Parameters
@@ -163,6 +163,11 @@ def pair_faces(faces, free, interior, *, columns=None, ceiling_seen=None, settin
         All the storey's columns: behind the inside face of an exterior wall
         whose outside was not scanned, the window and door reveals show how
         deep the wall is.
+    sensors : (s, 3) float64, optional
+        The stations. When every one stood inside (under the seen ceiling),
+        none saw an exterior wall's outer face: a shorter face in front of an
+        inside face with the outside behind it is furniture, even one reaching
+        the ceiling (a wardrobe), not the wall's other face.
     settings : WallSettings
 
     Returns
@@ -191,7 +196,9 @@ def pair_faces(faces, free, interior, *, columns=None, ceiling_seen=None, settin
     s = settings
     faces = snap_door_leaves(faces, settings=s)
     pairs = candidate_pairs(faces, free if ceiling_seen is None else ceiling_seen, settings=s, whole_cells=True)
-    furniture = {short for i, j, _ in pairs for short in [_in_front_of_exterior(i, j, faces, interior, s)]
+    inside_only = sensors is not None and len(sensors) > 0 and bool(np.all(interior.sample(sensors[:, :2])))
+    furniture = {short for i, j, _ in pairs
+                 for short in [_in_front_of_exterior(i, j, faces, interior, s, inside_only=inside_only)]
                  if short is not None}
     pairs = [p for p in pairs if p[0] not in furniture and p[1] not in furniture]
     best = {}
@@ -224,17 +231,21 @@ def pair_faces(faces, free, interior, *, columns=None, ceiling_seen=None, settin
     return walls
 
 
-def _in_front_of_exterior(i, j, faces, interior, s):
-    """Which of the paired faces ``i`` (lower) and ``j`` stops short on the room side of the other,
+def _in_front_of_exterior(i, j, faces, interior, s, *, inside_only=False):
+    """Which of the paired faces ``i`` (lower) and ``j`` stands as furniture on the room side of the other,
     whose back is outside (``None`` when neither does).
 
     An exterior wall's inside face is seen from the room floor to ceiling
     (above its openings too); a face that stops short in front of it is
-    furniture against the wall, not the wall's other face.
+    furniture against the wall, not the wall's other face. When every station
+    stood inside (``inside_only``), none saw the wall's outer face, so a
+    shorter face in front of it is furniture even where it reaches the ceiling.
     """
     for full, short, away in ((i, j, -1.0), (j, i, +1.0)):
         full, short_face = faces[full], faces[short]
-        if full.top_share < s.min_top_coverage or short_face.top_share >= s.min_top_coverage:
+        if full.top_share < s.min_top_coverage:
+            continue
+        if short_face.top_share >= s.min_top_coverage and not (inside_only and short_face.length < full.length):
             continue
         ts = _samples(max(full.t0, short_face.t0), min(full.t1, short_face.t1), s.coverage_step)
         if _outside_behind(interior, full, away, ts, s) > 0.5:

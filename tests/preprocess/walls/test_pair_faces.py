@@ -159,3 +159,31 @@ def test_a_paired_cupboard_before_an_outer_wall_is_no_wall_but_a_partition_furth
     walls = pair_faces([near, far, wall], free, inside, ceiling_seen=ceiling)
     assert [w.exterior for w in walls].count(True) == 1
     assert sum(not w.exterior for w in walls) == (1 if is_wall else 0)
+
+
+def _wardrobe_case():
+    """A wardrobe reaching the ceiling 0.32 m in front of an outer wall's inside face, nothing seen between."""
+    from scan2bim.walls.find_wall_planes import Face
+    from scan2bim.walls.plan_raster import Raster
+    inside = Raster(0.0, 0.0, 0.1, np.zeros((100, 100), dtype=bool))
+    inside.values[:50, :] = True                     # the building lies at x < 5
+    ceiling = Raster(0.0, 0.0, 0.05, np.zeros((200, 200), dtype=bool))
+    free = Raster(0.0, 0.0, 0.05, np.zeros((200, 200), dtype=bool))
+    free.values[:99, :] = True                       # the floor is seen in the room up to the wall ...
+    free.values[93:99, 40:50] = False                # ... but not under the wardrobe
+    wall = Face(0, 0.0, 5.0, 0.0, 4.5, 0.7, 2.6, 1.0, 0.6, 120)      # far from the station: seen in part
+    wardrobe = Face(0, 0.0, 4.68, 2.0, 2.5, 0.9, 2.6, 0.0, 0.9, 12)
+    return [wardrobe, wall], free, ceiling, inside
+
+
+def test_with_every_station_inside_a_wardrobe_before_an_outer_wall_is_not_its_other_face():
+    faces, free, ceiling, inside = _wardrobe_case()
+    (wall,) = pair_faces(faces, free, inside, ceiling_seen=ceiling, sensors=np.array([[2.0, 2.0, 1.5]]))
+    assert wall.exterior and wall.width_assumed and wall.offset == pytest.approx(5.15)
+
+
+def test_with_a_station_outside_the_face_in_front_may_be_the_walls_inside_face():
+    faces, free, ceiling, inside = _wardrobe_case()
+    stations = np.array([[2.0, 2.0, 1.5], [8.0, 2.0, 1.5]])        # one scanned the facade
+    (wall,) = pair_faces(faces, free, inside, ceiling_seen=ceiling, sensors=stations)
+    assert not wall.width_assumed and wall.width == pytest.approx(0.32)
