@@ -82,6 +82,32 @@ def test_the_two_scans_of_the_room_agree_on_its_size(real_rooms):
     assert all(abs(x - y) < 0.4 for x, y in zip(*lengths))
 
 
+@pytest.mark.parametrize("scan", ["room_scan1.pcd", "room_scan2.pcd"])
+def test_a_real_rooms_walls_stand_at_their_faces_not_on_the_furniture_in_front(real_rooms, scan):
+    # the east wall, far from the scanner, once stood on a cupboard and a sideboard 0.3 m in front of it: above
+    # the furniture its points lay behind the room. Near the ceiling, away from the openings, the points by the
+    # room's edge lie on it, not beyond it.
+    import numpy as np
+    from shapely import contains, distance, points
+    from shapely.geometry import Polygon
+    from scan2bim.io.read_cloud import read_clouds
+    from scan2bim.settings import load_settings
+    handoff = real_rooms[scan]
+    (level,) = handoff.manifest.levels
+    cloud = read_clouds([REAL_DATA / "pcl_room" / scan], settings=load_settings(None).get("read"), progress=False)
+    local = cloud.points @ np.asarray(handoff.manifest.rotation).T
+    top = local[(local[:, 2] > level.elevation + 2.45) & (local[:, 2] < level.elevation + 2.75), :2]
+    for o in handoff.windows + handoff.doors:
+        top = top[np.hypot(*(top - np.asarray(o.position)).T) > o.width / 2 + 0.3]
+    (room,) = handoff.rooms
+    outline = Polygon(room.outline)
+    where = points(top)
+    off = distance(outline.exterior, where)
+    by_edge = off < 0.6
+    behind = by_edge & ~contains(outline, where) & (off > 0.15)
+    assert by_edge.sum() > 300 and behind.sum() < 0.01 * by_edge.sum()
+
+
 def test_a_scan_with_no_walls_is_refused_and_leaves_no_folder(tmp_path, capsys):
     out = tmp_path / "pump"
     code = main(["run", str(REAL_DATA / "e57" / "pye57_pumpAVisualReferenceImage.e57"), "-o", str(out)])
