@@ -19,8 +19,7 @@ from scan2bim.settings import load_settings
 
 from tests.conftest import REAL_DATA
 
-ROOM = REAL_DATA / "pcl_room"
-pytestmark = pytest.mark.skipif(not ROOM.is_dir(), reason="the real scans are not in %s" % ROOM)
+ROOM = REAL_DATA / "pcl_room"      # missing, these tests fail naming it, as the others on real scans do
 
 #: per wall: kind, where the rays leave along it (m), width range (m), sill range (m)
 RAYS = {"north": (DOOR, (3.0, 5.75), (2.0, 3.0), (0.0, 0.0)),
