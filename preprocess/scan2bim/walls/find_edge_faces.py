@@ -1,13 +1,14 @@
 """Find the wall faces a sparse scan shows only as the edge of its ceiling.
 
-A station sees the ceiling right up to the walls, so the footprint's straight
-edges run along the inner faces of the outer walls. Far from the station a
-wall is seen as a few scan lines, scattered by range noise, that do not make a
-face of their own; its ceiling edge still does. Where a long straight stretch
-of the footprint's edge along one of the storey's directions has no face on
-it, but wall-slice columns stand along it and the outside lies beyond it, it
-becomes a face where those columns stand (the wall behind the furniture
-along it: see ``edge_quantile``). Only the directions that carry
+A station sees the ceiling up to the walls, so the footprint's straight
+edges run along the inner faces of the outer walls, or a little short of a
+far one, whose ceiling is seen at a grazing angle (``edge_reach``). Far from
+the station a wall is seen as a few scan lines, scattered by range noise,
+that do not make a face of their own; its ceiling edge still does. Where a
+long straight stretch of the footprint's edge along one of the storey's
+directions has no face on it, but wall-slice columns stand along it and the
+outside lies beyond it, it becomes a face where those columns stand (the wall
+behind the furniture along it: see ``edge_quantile``). Only the directions that carry
 a long face already are searched (a ragged edge along a minor direction is
 no wall). Faces already found are left as they are.
 """
