@@ -196,7 +196,9 @@ def pair_faces(faces, free, interior, *, columns=None, ceiling_seen=None, sensor
     s = settings
     faces = snap_door_leaves(faces, settings=s)
     pairs = candidate_pairs(faces, free if ceiling_seen is None else ceiling_seen, settings=s, whole_cells=True)
-    inside_only = sensors is not None and len(sensors) > 0 and bool(np.all(interior.sample(sensors[:, :2])))
+    # a station of unknown position (nan) may have stood outside
+    inside_only = (sensors is not None and len(sensors) > 0 and bool(np.isfinite(sensors).all())
+                   and bool(np.all(interior.sample(sensors[:, :2]))))
     furniture = {short for i, j, _ in pairs
                  for short in [_in_front_of_exterior(i, j, faces, interior, s, inside_only=inside_only)]
                  if short is not None}

@@ -182,8 +182,9 @@ def test_with_every_station_inside_a_wardrobe_before_an_outer_wall_is_not_its_ot
     assert wall.exterior and wall.width_assumed and wall.offset == pytest.approx(5.15)
 
 
-def test_with_a_station_outside_the_face_in_front_may_be_the_walls_inside_face():
+@pytest.mark.parametrize("other", [[8.0, 2.0, 1.5], [np.nan, np.nan, np.nan]])
+def test_with_a_station_outside_or_unknown_the_face_in_front_may_be_the_walls_inside_face(other):
     faces, free, ceiling, inside = _wardrobe_case()
-    stations = np.array([[2.0, 2.0, 1.5], [8.0, 2.0, 1.5]])        # one scanned the facade
+    stations = np.array([[2.0, 2.0, 1.5], other])        # one scanned the facade, or may have
     (wall,) = pair_faces(faces, free, inside, ceiling_seen=ceiling, sensors=stations)
     assert not wall.width_assumed and wall.width == pytest.approx(0.32)
