@@ -6,6 +6,6 @@ line (:mod:`scan2bim.cli`) is the only place that reports to the user.
 import logging
 
 __version__ = "0.1.0"
-SCHEMA_VERSION = "1.0"
+SCHEMA_VERSION = "1.1"
 
 logging.getLogger(__name__).addHandler(logging.NullHandler())

@@ -1,6 +1,7 @@
 """``scan2bim validate PATH``: check a hand-off folder or file against the contract."""
 from pathlib import Path
 
+from .. import SCHEMA_VERSION
 from ..handoff.validate_handoff import load_folder, parse_json, summarise, validate_path, kind_of
 
 HELP = "check a hand-off folder or file against the schemas and the cross-file rules"
@@ -21,5 +22,7 @@ def run(args):
         docs, _ = load_folder(args.path)
     else:
         docs = {kind_of(args.path): parse_json(args.path)[0]}
-    print("%s: valid hand-off (schema 1.0): %s" % (args.path, summarise(docs)))
+    # a folder states its version; a lone file was checked against this version's schemas
+    version = (docs.get("manifest.json") or {}).get("schema_version", SCHEMA_VERSION)
+    print("%s: valid hand-off (schema %s): %s" % (args.path, version, summarise(docs)))
     return 0

@@ -317,6 +317,13 @@ def check_openings(docs):
             for key, what in (("width", "opening width"), ("height", "opening height"), ("sill", "sill")):
                 if _is_number(p.get(key)):
                     out.extend(_plausible(fname, fid, base + "/properties/" + key, what, p[key]))
+            reach, unseen = p.get("unseen_reach"), p.get("unseen_edges", [])
+            if isinstance(reach, dict) and isinstance(unseen, list):
+                for edge in sorted(k for k in reach if k not in unseen):
+                    out.append(problem(fname, fid, base + "/properties/unseen_reach/" + edge,
+                                       "unseen_reach gives a bound for the %s's %s edge, which unseen_edges does "
+                                       "not list as unseen" % (kind, edge),
+                                       "add '%s' to unseen_edges, or remove it from unseen_reach" % edge))
             geom = feature.get("geometry")
             centre = _xy(geom.get("coordinates")) if isinstance(geom, dict) else None
             if centre is not None:

@@ -64,6 +64,8 @@ def _opening_feature(opening):
         props["swing"] = {"hinge": opening.swing.hinge, "side": opening.swing.side}
     if opening.unseen_edges:
         props["unseen_edges"] = list(opening.unseen_edges)
+    if opening.unseen_reach:
+        props["unseen_reach"] = {edge: _num(reach) for edge, reach in opening.unseen_reach}
     return {
         "type": "Feature",
         "id": opening.id,
@@ -168,7 +170,8 @@ def _opening(feature, kind):
         position=_pt(feature["geometry"]["coordinates"]), width=p["width"], height=p["height"],
         sill=p["sill"], confidence=p["confidence"], state=p.get("state"),
         swing=Swing(swing["hinge"], swing["side"]) if swing else None,
-        unseen_edges=tuple(p.get("unseen_edges", ())))
+        unseen_edges=tuple(p.get("unseen_edges", ())),
+        unseen_reach=tuple((edge, float(reach)) for edge, reach in p.get("unseen_reach", {}).items()))
 
 
 def _room(feature):

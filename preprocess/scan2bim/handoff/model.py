@@ -69,6 +69,9 @@ class Opening:
     #: edges no station saw ("start", "end" along the host's direction, "head", "sill"): the size is a lower
     #: bound there
     unseen_edges: Tuple[str, ...] = ()
+    #: ``(edge, metres)`` for the unseen edges whose bound is known: how far past the edge the opening may reach
+    #: (along the host for start and end, up for the head, down for the sill) before the wall's faces resume
+    unseen_reach: Tuple[Tuple[str, float], ...] = ()
 
 
 @dataclass(frozen=True)

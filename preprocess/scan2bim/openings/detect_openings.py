@@ -98,6 +98,23 @@ def _unseen_edges(found):
     return names, round(1.0 - len(names) / len(edges), 3)
 
 
+def _unseen_reach(found):
+    """The hand-off's ``unseen_reach`` of ``found``: for each unseen edge whose limit is known, how far (m) past
+    the edge the opening may reach (outward: down for the sill, back along the wall for the start).
+
+    >>> f = _Found(None, "window", None, 1.0, 2.0, 0.9, 2.1, 5, None, unseen=("u1", "v0"),
+    ...            limits=(("u1", 2.35), ("v0", 0.0)))
+    >>> _unseen_reach(f)
+    (('end', 0.35), ('sill', 0.9))
+    """
+    outward = {"u0": -1.0, "u1": 1.0, "v0": -1.0, "v1": 1.0}
+    at = {"u0": found.u0, "u1": found.u1, "v0": found.v0, "v1": found.v1}
+    limits = dict(found.limits)
+    # in the order of the hand-off's unseen_edges
+    reach = {k: outward[k] * (limits[k] - at[k]) for k in _edges(found) if k in found.unseen and k in limits}
+    return tuple((EDGE_NAMES[k], round(r, 3) if r > 0 else 0.0) for k, r in reach.items())   # never -0.0
+
+
 #: how far an unseen edge can reach, as the warning says it
 REACH = {"u0": "its start up to %.2f m along", "u1": "its end up to %.2f m along",
          "v1": "its head up to %.2f m high", "v0": "its sill down to %.2f m high"}
@@ -517,12 +534,12 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
             if f.kind == DOOR:
                 doors.append(Opening("D%d" % door_no, DOOR, frame.wall_id, storey.name, position, f.u1 - f.u0,
                                      f.v1, 0.0, confidence=confidence, state=f.state, swing=f.swing,
-                                     unseen_edges=unseen))
+                                     unseen_edges=unseen, unseen_reach=_unseen_reach(f)))
                 door_no += 1
             else:
                 windows.append(Opening("N%d" % window_no, f.kind, frame.wall_id, storey.name, position,
                                        f.u1 - f.u0, f.v1 - f.v0, f.v0, confidence=confidence,
-                                       unseen_edges=unseen))
+                                       unseen_edges=unseen, unseen_reach=_unseen_reach(f)))
                 window_no += 1
     merge = _fragments(frames, mine, crossings, settings)
     log.info("%s: %d windows, %d doors (%d closed) in %d walls", storey.name, len(windows), len(doors),

@@ -21,9 +21,18 @@ def test_the_sample_validates_with_a_one_line_summary(capsys):
     assert err == ""
 
 
-def test_one_file_of_the_sample_validates_on_its_own(capsys):
+def test_one_file_of_the_sample_validates_on_its_own_against_this_version_s_schemas(capsys):
     code, out, _ = run_validate(capsys, SAMPLE_HANDOFF / "walls.geojson")
-    assert code == 0 and out.strip().endswith("valid hand-off (schema 1.0): 5 walls")
+    assert code == 0 and out.strip().endswith("valid hand-off (schema 1.1): 5 walls")
+
+
+def test_a_hand_off_written_now_is_version_1_1_and_gives_its_unseen_edges_reach(capsys, tmp_path):
+    from scan2bim.handoff import write_handoff
+    from tests.preprocess.handoff.test_write_handoff import two_storey_handoff
+    out_dir = write_handoff(two_storey_handoff(), tmp_path / "out")
+    code, out, _ = run_validate(capsys, out_dir)
+    assert code == 0 and "valid hand-off (schema 1.1)" in out
+    assert '"unseen_reach": {' in (out_dir / "windows.geojson").read_text(encoding="utf-8")
 
 
 @pytest.mark.parametrize("broken", BROKEN, ids=[b.name for b in BROKEN])

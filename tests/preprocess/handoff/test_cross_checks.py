@@ -73,6 +73,17 @@ def test_two_openings_in_the_same_place_overlap():
     assert messages(docs) == [("windows.geojson", "N2", "the opening overlaps opening 'N1' in wall 'W3'")]
 
 
+def test_a_reach_given_for_an_edge_that_was_seen_is_rejected_with_the_edge_named():
+    docs = sample_documents()
+    props = feature(docs, "windows.geojson", "N1")["properties"]
+    props["unseen_edges"], props["unseen_reach"] = ["end"], {"end": 0.3}
+    assert messages(docs) == []
+    props["unseen_reach"]["start"] = 0.2          # hand-edited: the start was seen
+    (problem,) = cross_check(docs)
+    assert (problem["id"], problem["path"]) == ("N1", "/features/0/properties/unseen_reach/start")
+    assert "'start'" in problem["fix"] and "unseen_edges" in problem["fix"]
+
+
 def test_coordinates_that_were_not_made_local_are_rejected():
     docs = sample_documents()
     feature(docs, "walls.geojson", "W1")["geometry"]["coordinates"] = [[512340.0, 5403120.0], [512348.0, 5403120.0]]

@@ -10,7 +10,8 @@ from tests.conftest import EXTENSION, SAMPLE_HANDOFF
 
 
 def two_storey_handoff():
-    """A hand-off using every optional field: two levels, rooms, swing, assumed widths, unseen edges."""
+    """A hand-off using every optional field: two levels, rooms, swing, assumed widths, unseen edges and how far
+    they may reach."""
     levels = (Level("Level 0", 0.0, 2.7), Level("Level 1", 3.0, 2.5))
     walls = (
         Wall("W1", "Level 0", (0.0, 0.0), (6.0, 0.0), 0.3, 2.7, exterior=True, confidence=0.91),
@@ -18,7 +19,7 @@ def two_storey_handoff():
         Wall("W3", "Level 1", (0.0, 0.0), (6.0, 0.0), 0.25, 2.5, base_offset=0.1, exterior=True),
     )
     windows = (Opening("N1", WINDOW, "W3", "Level 1", (3.0, 0.0), 1.2, 1.3, 0.9, confidence=0.5,
-                       unseen_edges=("end", "sill")),)
+                       unseen_edges=("end", "sill"), unseen_reach=(("end", 0.35), ("sill", 0.9))),)
     doors = (Opening("D1", DOOR, "W1", "Level 0", (1.0, 0.0), 0.9, 2.1, 0.0, state="open",
                      swing=Swing("end", "right")),
              Opening("D2", DOOR, "W2", "Level 0", (6.0, 2.0), 1.0, 2.0, 0.0, state="unknown", confidence=0.667,

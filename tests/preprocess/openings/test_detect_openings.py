@@ -151,6 +151,20 @@ def test_a_window_jamb_no_station_saw_is_reported_unseen_with_a_lower_confidence
     assert seen.unseen_edges == () and seen.confidence == 1.0
 
 
+def test_an_unseen_jamb_says_how_far_the_window_may_reach_before_the_wall_s_face_resumes():
+    (hidden,), _ = _window_beside_a_wardrobe(9)
+    # the wardrobe's shadow on the face ends where its far side, seen from the sensor, meets the wall
+    scale = (SENSOR[1] - HALF) / (SENSOR[1] - 0.5)
+    shadow_end = SENSOR[0] + (3.4 - SENSOR[0]) * scale
+    end = hidden.position[0] + hidden.width / 2
+    ((edge, reach),) = hidden.unseen_reach
+    assert edge == "end" and abs(end + reach - shadow_end) <= 0.1
+    assert end <= 2.4 + 0.03 <= end + reach             # the true jamb (2.4 m) lies within the span given
+    points, walls, storey, station, sensors = _open_window(1)
+    (seen,), _ = detect_openings(points, walls, storey, station=station, sensors=sensors, settings=SETTINGS)
+    assert seen.unseen_reach == ()
+
+
 def test_a_window_in_a_thick_wall_seen_only_on_its_reveals_and_sill_is_found():
     from dataclasses import replace
     rng = np.random.default_rng(10)
