@@ -17,6 +17,9 @@ from .add_walls import HANDOFF_PSET, wall_frame
 from .create_project import placement_matrix
 from .settings import IfcSettings
 
+#: the property (in HANDOFF_PSET) holding how far (m) past an unseen edge an opening may reach, by edge name
+REACH_PROPERTY = "UnseenReach%s"
+
 log = logging.getLogger(__name__)
 
 
@@ -66,6 +69,8 @@ def _add_opening(model, opening, wall, host, storey, body, settings):
         own["SwingSide"] = opening.swing.side
     if opening.unseen_edges:
         own["UnseenEdges"] = ",".join(opening.unseen_edges)    # a modeller reads it in the property panel
+    for edge, reach in opening.unseen_reach:
+        own[REACH_PROPERTY % edge.capitalize()] = float(reach)  # metres past the edge the opening may reach
     ifcopenshell.api.pset.edit_pset(
         model, pset=ifcopenshell.api.pset.add_pset(model, product=filling, name=HANDOFF_PSET), properties=own)
     return filling

@@ -14,6 +14,7 @@ import numpy as np
 
 from ..errors import InputFileError
 from ..handoff.model import DOOR, WINDOW, Handoff, Level, Manifest, Opening, Room, Swing, Wall
+from .add_openings import REACH_PROPERTY
 from .add_walls import HANDOFF_PSET
 from .settings import IfcSettings
 
@@ -105,12 +106,15 @@ def _read_opening(element, path):
     width = float(element.OverallWidth)
     centre = matrix[:2, 3] + matrix[:2, 0] * width / 2.0
     swing = Swing(own["SwingHinge"], own["SwingSide"]) if "SwingHinge" in own and "SwingSide" in own else None
+    unseen = tuple(e for e in own.get("UnseenEdges", "").split(",") if e)
     return Opening(id=own.get("Id") or name, kind=kind, host_wall_id=host_own.get("Id") or host.Tag or host.Name,
                    level=storey.Name if storey else "", position=(float(centre[0]), float(centre[1])),
                    width=width, height=float(element.OverallHeight),
                    sill=float(matrix[2, 3] - ((storey.Elevation or 0.0) if storey else 0.0)),
                    confidence=float(own.get("Confidence", 1.0)), state=own.get("State"), swing=swing,
-                   unseen_edges=tuple(e for e in own.get("UnseenEdges", "").split(",") if e))
+                   unseen_edges=unseen,
+                   unseen_reach=tuple((e, float(own[REACH_PROPERTY % e.capitalize()])) for e in unseen
+                                      if REACH_PROPERTY % e.capitalize() in own))
 
 
 def _read_room(space):

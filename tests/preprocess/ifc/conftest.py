@@ -56,10 +56,11 @@ def office_openings(walls):
         south, north = by_id["%s%d" % ("G" if first == 0 else "U", first + 1)], \
             by_id["%s%d" % ("G" if first == 0 else "U", first + 3)]
         for i, x in enumerate((2.5, 7.5, 12.5)):
-            # the first window's end jamb hidden from every station
+            # the first window's end jamb hidden from every station, the wall's face resuming 0.35 m past it
             unseen = ("end",) if i == 0 else ()
             found.append(Opening("N%d" % (first + i), WINDOW, south.id, level, (x, 0.0), 1.2, 1.4, 0.9,
-                                 confidence=1.0 - 0.25 * len(unseen), unseen_edges=unseen))
+                                 confidence=1.0 - 0.25 * len(unseen), unseen_edges=unseen,
+                                 unseen_reach=(("end", 0.35),) if unseen else ()))
             found.append(Opening("N%d" % (first + 10 + i), WINDOW, north.id, level, (x + 1.0, 12.0), 1.0, 1.2, 1.0))
         for i, wall_no in enumerate((5, 6)):
             host = by_id["%s%d" % ("G" if first == 0 else "U", first + wall_no)]
