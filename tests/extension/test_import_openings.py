@@ -93,3 +93,16 @@ def test_a_window_with_an_edge_the_scan_did_not_see_says_so_in_the_report(tmp_pa
     first = sorted(rows)[0]
     assert "the scan did not see its end edge: check the size on site" in rows[first]
     assert all("did not see" not in detail for name, detail in rows.items() if name != first)
+
+
+def test_how_far_an_unseen_edge_may_reach_is_in_the_report(tmp_path):
+    def hide_an_edge(docs):
+        props = docs["windows.geojson"]["features"][0]["properties"]
+        props["unseen_edges"], props["unseen_reach"], props["confidence"] = ["end", "sill"], {"end": 0.35}, 0.5
+
+    sample = modified_sample(tmp_path / "handoff", hide_an_edge)
+    walls = run("ImportWalls", [folder(sample), yes()])
+    outcome = run("ImportWindows", [folder(sample), yes()], doc=walls.doc)
+    rows = dict((row[2], row[4]) for row in outcome.result.output.tables[0]["rows"] if row[0] == "created")
+    assert "the scan did not see its end and sill edge (it may reach 0.35 m farther at its end): check the size " \
+        "on site" in rows[sorted(rows)[0]]
