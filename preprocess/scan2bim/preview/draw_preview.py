@@ -166,14 +166,22 @@ UNSEEN_COLOUR = "#d0342c"
 
 def _mark_unseen(ax, wall, opening):
     """A red ``?`` at each edge of ``opening`` no station saw: at a jamb for ``start`` / ``end``, at the
-    middle for ``head`` / ``sill`` (the size there is a lower bound; check it on site)."""
+    middle for ``head`` / ``sill`` (the size there is a lower bound; check it on site). From an unseen jamb
+    whose reach is known, a dotted red line runs along the wall as far as the opening may reach."""
     u, _ = _unit(wall)
     centre = np.asarray(opening.position)
-    spots = {"start": centre - u * opening.width / 2, "end": centre + u * opening.width / 2}
+    outward = {"start": -u, "end": u}
+    reach = dict(opening.unseen_reach)
     for edge in opening.unseen_edges:
-        at = spots.get(edge, centre)
+        at = centre + outward[edge] * opening.width / 2 if edge in outward else centre
+        # on a white disc: red on an exterior wall's dark red would not be read
         ax.text(at[0], at[1], "?", color=UNSEEN_COLOUR, fontsize=8, fontweight="bold", ha="center", va="center",
-                zorder=8)
+                zorder=8, bbox=dict(boxstyle="circle,pad=0.15", fc="white", ec=UNSEEN_COLOUR, lw=0.6))
+        if edge in outward and reach.get(edge, 0.0) > 0.0:
+            far = at + outward[edge] * reach[edge]
+            ax.plot([at[0], far[0]], [at[1], far[1]], color="white", lw=2.4, solid_capstyle="butt", zorder=7)
+            ax.plot([at[0], far[0]], [at[1], far[1]], color=UNSEEN_COLOUR, lw=1.4, ls=(0, (1, 1)), zorder=7,
+                    gid="unseen_reach")
 
 
 HIDDEN_COLOUR = "#e07b00"

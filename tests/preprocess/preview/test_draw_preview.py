@@ -43,6 +43,26 @@ def test_an_opening_edge_no_station_saw_is_marked_at_that_jamb(sample_handoff):
     assert np.allclose(mark, end_jamb)
 
 
+def test_an_unseen_jamb_s_reach_is_drawn_along_its_wall_from_the_jamb(sample_handoff):
+    import dataclasses
+
+    from scan2bim.preview.draw_preview import draw_level
+    handoff = read_handoff(sample_handoff)
+    window = handoff.windows[0]
+    level = next(lv for lv in handoff.manifest.levels if lv.name == window.level)
+    host = next(w for w in handoff.walls if w.id == window.host_wall_id)
+
+    def reaches(opening):
+        fig = draw_level(dataclasses.replace(handoff, windows=(opening,) + handoff.windows[1:]), level)
+        return [np.column_stack(line.get_data()) for line in fig.axes[0].lines if line.get_gid() == "unseen_reach"]
+
+    assert reaches(dataclasses.replace(window, unseen_edges=("end",))) == []     # no bound known: no line
+    (line,) = reaches(dataclasses.replace(window, unseen_edges=("start",), unseen_reach=(("start", 0.3),)))
+    d = np.subtract(host.end, host.start) / host.length
+    start_jamb = np.asarray(window.position) - d * window.width / 2
+    assert np.allclose(line, [start_jamb, start_jamb - 0.3 * d])
+
+
 def test_stretches_of_wall_no_station_saw_survive_their_round_trip(tmp_path):
     from scan2bim.preview.draw_preview import hidden_file, load_hidden, save_hidden
     patches = (("L0-W6", 4.08, 5.4, 0.0, 2.24), ("L0-W2", 0.5, 1.25, 0.3, 1.9))
