@@ -37,6 +37,9 @@ class EvaluateSettings:
     endpoint_radii: Tuple[float, ...] = (0.05, 0.10, 0.20)
     #: A predicted opening matches a true one of the same kind within this plan distance.
     opening_distance: float = 0.35
+    #: An unseen edge's true position may lie this far beyond either end of its reach and still be within it
+    #: (half the openings' 0.10 m cell).
+    reach_tolerance: float = 0.05
     #: Two levels match if their floors (scan z) differ by at most this.
     level_tolerance: float = 0.5
     #: Two rooms match if their floor polygons overlap with at least this IoU.

@@ -67,6 +67,9 @@ def format_evaluation(evaluation):
             lines.append("  %s: %d matched with an edge no station saw; MAE over the edges seen: width %s, "
                          "height %s, sill %s" % (o.kind + "s", o.unseen, _n(o.width_mae_seen, unit=" m"),
                                                  _n(o.height_mae_seen, unit=" m"), _n(o.sill_mae_seen, unit=" m")))
+        if o.reach_edges:
+            lines.append("  %s: %d of %d unseen edges given a reach lie within it (within %g m)" % (
+                o.kind + "s", o.reach_held, o.reach_edges, e.settings.reach_tolerance))
     lv = e.levels
     lines += ["", "Levels: %d true, %d predicted, %d matched within %g m" % (
         lv.truth_levels, lv.result_levels, lv.matched_levels, e.settings.level_tolerance),

@@ -9,7 +9,9 @@ predicted size was measured on both of its edges (no ``unseen_edges`` there:
 no station saw an edge the others are bounds). Host accuracy is the share of
 pairs whose predicted host is the best predicted wall of the true host (the
 predicted wall whose buffer holds the longest part of the true host's
-centre-line, see :mod:`.match_walls`).
+centre-line, see :mod:`.match_walls`). An unseen edge with an ``unseen_reach``
+holds its reach when the true edge lies between the predicted edge and as far
+past it as the reach says, within ``reach_tolerance``.
 """
 from dataclasses import dataclass
 
@@ -39,13 +41,43 @@ class OpeningScores:
     width_mae_seen: float = float("nan")     #: over the pairs with both jambs seen
     height_mae_seen: float = float("nan")    #: ... with the head (and a window's sill) seen
     sill_mae_seen: float = float("nan")      #: ... with the sill seen
+    reach_edges: int = 0               #: unseen edges of matched openings that give how far they may reach
+    reach_held: int = 0                #: ... whose true edge lies within that reach
 
 
 def _positions(openings):
     return np.array([o.position for o in openings], dtype=np.float64).reshape(-1, 2)
 
 
-def score_openings(kind, truth_openings, result_openings, level_pairs, wall_matching, *, distance=0.35):
+#: which way each edge moves out of the opening: -1 back along the host or down, +1 on along it or up
+OUTWARD = {"start": -1.0, "end": 1.0, "sill": -1.0, "head": 1.0}
+
+
+def _edge(opening, edge, along):
+    """Where ``edge`` of ``opening`` is: along ``along`` (the host's direction) for the jambs, height for the others."""
+    if edge in ("start", "end"):
+        return float(np.dot(opening.position, along)) + OUTWARD[edge] * opening.width / 2.0
+    return opening.sill + (opening.height if edge == "head" else 0.0)
+
+
+def _reaches(pairs, walls, tolerance):
+    """``(edges, held)``: the unseen edges with a reach among the ``pairs`` whose predicted host is in ``walls``
+    (id -> Wall), and how many of them have the true edge within their reach."""
+    edges = held = 0
+    for t, r in pairs:
+        host = walls.get(r.host_wall_id)
+        if host is None or not r.unseen_reach:
+            continue
+        along = np.subtract(host.end, host.start) / max(host.length, 1e-12)
+        for edge, reach in r.unseen_reach:
+            out = OUTWARD[edge] * (_edge(t, edge, along) - _edge(r, edge, along))
+            edges += 1
+            held += bool(-tolerance <= out <= reach + tolerance)
+    return edges, held
+
+
+def score_openings(kind, truth_openings, result_openings, level_pairs, wall_matching, *, distance=0.35,
+                   result_walls=(), reach_tolerance=0.05):
     """Score ``result_openings`` against ``truth_openings``, both of ``kind``.
 
     Parameters
@@ -60,6 +92,10 @@ def score_openings(kind, truth_openings, result_openings, level_pairs, wall_matc
         The walls' matching, for the host accuracy.
     distance : float
         Largest plan distance (m) between the centres of a matched pair.
+    result_walls : sequence of Wall
+        The result's walls: the hosts along which an unseen jamb's reach runs.
+    reach_tolerance : float
+        Slack (m) at both ends of an unseen edge's reach.
 
     Examples
     --------
@@ -77,6 +113,13 @@ def score_openings(kind, truth_openings, result_openings, level_pairs, wall_matc
     >>> s = score_openings("window", true, hidden, [("L0", "L0")], walls)
     >>> s.unseen, round(s.width_mae, 6), s.width_mae_seen, s.height_mae_seen
     (1, 0.2, nan, 0.0)
+    >>> from scan2bim.handoff import Wall
+    >>> host = Wall("A", "L0", (0.0, 0.0), (5.0, 0.0), 0.2, 2.5)
+    >>> reach = [Opening("X", "window", "A", "L0", (1.1, 0.0), 1.0, 1.4, 0.9, unseen_edges=("start",),
+    ...                  unseen_reach=(("start", 0.3),))]
+    >>> s = score_openings("window", true, reach, [("L0", "L0")], walls, result_walls=[host])
+    >>> s.reach_edges, s.reach_held       # the true start (0.4 m) lies 0.2 m back from the found one (0.6 m)
+    (1, 1)
     """
     pairs = []
     for truth_level, result_level in level_pairs:
@@ -89,6 +132,7 @@ def score_openings(kind, truth_openings, result_openings, level_pairs, wall_matc
     precision = ratio(len(pairs), len(result_openings))
     recall = ratio(len(pairs), len(truth_openings))
     hosts = [wall_matching.best_result.get(t.host_wall_id) == r.host_wall_id for t, r in pairs]
+    reach_edges, reach_held = _reaches(pairs, {w.id: w for w in result_walls}, reach_tolerance)
     return OpeningScores(
         kind=kind,
         truth_openings=len(truth_openings),
@@ -107,4 +151,6 @@ def score_openings(kind, truth_openings, result_openings, level_pairs, wall_matc
         height_mae_seen=mean_or_nan([abs(t.height - r.height) for t, r in pairs
                                      if not {"head", "sill"} & set(r.unseen_edges)]),
         sill_mae_seen=mean_or_nan([abs(t.sill - r.sill) for t, r in pairs if "sill" not in r.unseen_edges]),
+        reach_edges=reach_edges,
+        reach_held=reach_held,
     )

@@ -64,3 +64,16 @@ def test_openings_on_another_level_do_not_match(truth, roundtrip):
     e = evaluate_handoffs(truth, roundtrip(moved, "upstairs"))
     assert e.windows.matched == e.doors.matched == 0
     assert e.walls.completeness == 0.0
+
+
+def test_an_unseen_jamb_holds_its_reach_only_when_the_true_jamb_lies_within_it(truth, roundtrip):
+    # N4 sits at x = 6 in W1 (0..8), 1.2 m wide. Found 0.2 m short at its end (W1 runs toward +x), the end
+    # listed unseen: a reach of 0.3 m covers the true jamb, one of 0.1 m does not.
+    def short_end(reach):
+        return dataclasses.replace(truth.windows[3], position=(5.9, 0.0), width=1.0, unseen_edges=("end",),
+                                   unseen_reach=(("end", reach),))
+    for reach, held in ((0.3, 1), (0.1, 0)):
+        windows = truth.windows[:3] + (short_end(reach),)
+        e = evaluate_handoffs(truth, roundtrip(dataclasses.replace(truth, windows=windows), "reach_%g" % reach))
+        assert (e.windows.reach_edges, e.windows.reach_held) == (1, held)
+    assert (evaluate_handoffs(truth, truth).windows.reach_edges) == 0
