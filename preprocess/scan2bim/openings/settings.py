@@ -66,6 +66,9 @@ class OpeningSettings:
                                    "position is unknown and is estimated from its points.", low=0.2, high=3.0)
     sensor_cell: float = setting(0.1, "Plan cell (m) of the density peak that locates an unknown sensor "
                                  "(the rays converge above it).", low=0.02, high=1.0)
+    sensor_recentre: int = setting(3, "Times the disk of points around that peak (two cells across) is "
+                                   "centred again on their median: the cell's centre need not be the sensor's. "
+                                   "0 keeps the first median.", low=0, high=20)
     # find_holes
     cell: float = setting(0.04, "Cell size (m) of the wall-face rasters.", low=0.01, high=0.2)
     closing_cells: int = setting(1, "Gaps in a face's points up to twice this many cells are closed (sparse "

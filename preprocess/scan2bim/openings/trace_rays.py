@@ -105,8 +105,12 @@ def estimate_sensors(points, station, *, floor, settings, rows=None, weights=Non
         span = int(ij[:, 1].max()) + 1
         best = int(np.argmax(np.bincount(ij[:, 0] * span + ij[:, 1], weights=weight)))
         peak = (base + np.array(divmod(best, span)) + 0.5) * settings.sensor_cell
-        close = np.hypot(*(top[:, :2] - peak).T) <= 2.0 * settings.sensor_cell
-        out[s, :2] = [_median(top[close, k], None if weight is None else weight[close]) for k in (0, 1)]
+        # the median of the points around the densest cell, then around that median again: the first disk is
+        # centred on the cell, which the sensor need not be
+        for _ in range(1 + settings.sensor_recentre):
+            close = np.hypot(*(top[:, :2] - peak).T) <= 2.0 * settings.sensor_cell
+            peak = np.array([_median(top[close, k], None if weight is None else weight[close]) for k in (0, 1)])
+        out[s, :2] = peak
         out[s, 2] = floor + settings.sensor_height
     return out
 

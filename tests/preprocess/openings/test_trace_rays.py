@@ -74,6 +74,14 @@ def test_a_sensor_near_a_wall_is_found_in_a_voxel_reduced_cloud_when_each_voxel_
     assert np.hypot(*(found[:2] - sensor[:2])) <= 0.02
 
 
+@pytest.mark.parametrize("sensor", [(1.43, 1.27, 1.4), (2.46, 0.81, 1.2), (1.4, 2.0, 1.6)])
+def test_a_sensor_off_the_centre_of_its_densest_cell_is_found_to_within_millimetres(sensor):
+    # the first median of the points round the densest 10 cm cell leans toward that cell's centre
+    points = _scanned_room(np.array(sensor), step_deg=0.5)
+    found = estimate_sensors(points, None, floor=0.0, settings=OpeningSettings())[0]
+    assert np.hypot(*(found[:2] - sensor[:2])) <= 0.002
+
+
 @pytest.mark.parametrize("cells", [4_000_000, 2_000])     # the raster's usual fine cells, and coarse ones
 def test_points_are_told_on_or_off_the_walls_exactly_as_the_walls_footprints_say_even_at_their_edges(cells,
                                                                                                    monkeypatch):
