@@ -382,7 +382,7 @@ def _apart(found):
     return sorted(kept, key=lambda f: f.u0)
 
 
-def _sensors(points, rows, station, count, sensors, floor, settings, here=None, weights=None):
+def _sensors(points, rows, station, count, sensors, floor, settings, here=None, weights=None, ceiling=None):
     """Known sensor positions of ``count`` stations, with the unknown ones estimated from the points ``rows``
     of ``points`` (``None``: all of them; ``station`` is each point's station). Only the stations ``here``
     (``None``: all) are estimated; the others stay NaN."""
@@ -400,14 +400,15 @@ def _sensors(points, rows, station, count, sensors, floor, settings, here=None, 
             log.info("%d station(s) stand on another storey: their sensors are not estimated here", away.sum())
         unknown &= ~away
     if unknown.any():
-        estimated = estimate_sensors(points, station, floor=floor, settings=settings, rows=rows, weights=weights)
+        estimated = estimate_sensors(points, station, floor=floor, settings=settings, rows=rows, weights=weights,
+                                     ceiling=ceiling)
         fill = np.flatnonzero(unknown[:len(estimated)])
         out[fill] = estimated[fill]
         log.info("sensor positions of %d station(s) estimated from their points", len(fill))
     return out
 
 
-def _stations(points, low, high, station, sensors, floor, settings, here=None, weights=None):
+def _stations(points, low, high, station, sensors, floor, settings, here=None, weights=None, ceiling=None):
     """The sensors and the stations' points sorted around them (:func:`.sort_stations`).
 
     Unknown sensors of the stations ``here`` are estimated (:func:`_sensors`) from the points that are traced,
@@ -418,7 +419,7 @@ def _stations(points, low, high, station, sensors, floor, settings, here=None, w
     sample = ray_sample(points, station=station, settings=settings)
     weights = None if weights is None else np.asarray(weights)[::sample_stride(len(points), settings)]
     sensors = _sensors(sample[0], _storey_rows(sample[0], low, high), sample[1], count, sensors, floor, settings,
-                       here, weights)
+                       here, weights, ceiling)
     return sensors, sort_stations(points, station=station, sensors=sensors, settings=settings, sample=sample)
 
 
@@ -487,7 +488,7 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
         # the sensors are estimated, and each station's points sorted around its sensor, in the pool while the
         # walls' points are taken, indexed and gathered in this thread
         ahead = lambda: _stations(points, low, high, station, sensors, storey.floor, settings,  # noqa: E731
-                                  here, weights)
+                                  here, weights, storey.ceiling)
         known = pool.submit(ahead) if pool is not None else None
         # the rows of the walls' points (None: all of them), indexed without a copy
         index = PlanIndex(points, cell=settings.index_cell,

@@ -63,12 +63,33 @@ class OpeningSettings:
     shadow_reach: float = setting(30.0, "... and less than this far (m) in front of it (1.2 was the old limit: "
                                   "only furniture against the wall).", low=0.1, high=1000.0)
     sensor_height: float = setting(1.5, "Sensor height (m) above the floor assumed when a station's sensor "
-                                   "position is unknown and is estimated from its points.", low=0.2, high=3.0)
+                                   "position is unknown and its height cannot be fitted to its ceiling points.",
+                                   low=0.2, high=3.0)
     sensor_cell: float = setting(0.1, "Plan cell (m) of the density peak that locates an unknown sensor "
                                  "(the rays converge above it).", low=0.02, high=1.0)
     sensor_recentre: int = setting(3, "Times the disk of points around that peak (two cells across) is "
                                    "centred again on their median: the cell's centre need not be the sensor's. "
                                    "0 keeps the first median.", low=0, high=20)
+    # fit_sensor_height
+    sensor_fit_inner: float = setting(0.25, "An unknown sensor's height is fitted to its ceiling points from "
+                                      "this far (m) from it, in plan ...", low=0.05, high=5.0)
+    sensor_fit_outer: float = setting(2.0, "... to this far (m), in the azimuth sectors where the ceiling was "
+                                      "seen that far.", low=0.2, high=20.0)
+    sensor_fit_margin: float = setting(0.3, "... and nothing stood in the way of the rays to the ceiling this "
+                                       "far (m) beyond that.", low=0.0, high=10.0)
+    sensor_fit_sectors: int = setting(180, "Azimuth sectors around a sensor whose ring of ceiling is clear or "
+                                      "not.", low=8, high=3600)
+    sensor_fit_band: float = setting(0.05, "Points this near (m) the storey's ceiling are the ceiling's.",
+                                     low=0.005, high=0.5)
+    sensor_fit_points: int = setting(200, "Fewer ceiling points in clear sectors fit no height: sensor_height "
+                                     "is assumed.", low=10, high=10**8)
+    sensor_fit_sample: int = setting(5000, "At most about this many of them (an even sample) are fitted.",
+                                     low=100, high=10**8)
+    sensor_fit_step: float = setting(0.002, "Step (m) of the heights tried.", low=0.0005, high=0.1)
+    sensor_fit_misfit: float = setting(0.01, "A fit whose elevations spread less evenly than this (the root "
+                                       "mean square difference between their cumulative share and an even "
+                                       "spread's) is refused: a scanner that does not step evenly in elevation. "
+                                       "sensor_height is assumed.", low=0.0001, high=1.0)
     # find_holes
     cell: float = setting(0.04, "Cell size (m) of the wall-face rasters.", low=0.01, high=0.2)
     closing_cells: int = setting(1, "Gaps in a face's points up to twice this many cells are closed (sparse "

@@ -34,6 +34,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import shapely
 
+from .fit_sensor_height import fit_sensor_height
 from .in_threads import largest_first
 
 log = logging.getLogger(__name__)
@@ -57,12 +58,14 @@ class WallRays:
     views: tuple = ()
 
 
-def estimate_sensors(points, station, *, floor, settings, rows=None, weights=None):
+def estimate_sensors(points, station, *, floor, settings, rows=None, weights=None, ceiling=None):
     """Sensor positions estimated from each station's points: ``(s, 3)`` float64.
 
     A scanner's rays converge above it, so its points on the ceiling are
-    densest right above the sensor: the plan position is that density peak; the
-    height is ``sensor_height`` above ``floor``. ``station`` may be ``None``
+    densest right above the sensor: the plan position is that density peak. The
+    height is fitted to how its points spread over the ``ceiling`` (local z;
+    :func:`.fit_sensor_height`), or is ``sensor_height`` above ``floor`` where
+    that cannot be done (no ceiling given, too little of it seen, or a poor fit). ``station`` may be ``None``
     (one station). A station without points gets NaN. ``rows`` (optional,
     increasing) takes only those rows of ``points`` (and of ``station``), without copying them.
     ``weights`` (optional, per point of ``points``) is how many points each stands for: the
@@ -111,7 +114,12 @@ def estimate_sensors(points, station, *, floor, settings, rows=None, weights=Non
             close = np.hypot(*(top[:, :2] - peak).T) <= 2.0 * settings.sensor_cell
             peak = np.array([_median(top[close, k], None if weight is None else weight[close]) for k in (0, 1)])
         out[s, :2] = peak
-        out[s, 2] = floor + settings.sensor_height
+        height = None
+        if ceiling is not None:
+            own = points[mine]
+            height = fit_sensor_height(own, out[s, :2], floor=floor, ceiling=ceiling, settings=settings,
+                                       weights=None if weights is None else np.asarray(weights)[mine])
+        out[s, 2] = floor + (settings.sensor_height if height is None else height)
     return out
 
 
