@@ -44,7 +44,8 @@ from .fit_faces import fit_faces
 from .in_threads import largest_first
 from .measure_openings import Measured, grow_to_minimum, measure_opening
 from .project_to_wall import PlanIndex, WallPoints, project_cells, wall_frame
-from .trace_rays import CHUNK, estimate_sensors, ray_sample, sample_stride, sort_stations, trace_rays
+from .trace_rays import (CHUNK, estimate_sensors, fit_heights, ray_sample, sample_stride, sort_stations,
+                         trace_rays, with_heights)
 
 log = logging.getLogger(__name__)
 
@@ -382,10 +383,10 @@ def _apart(found):
     return sorted(kept, key=lambda f: f.u0)
 
 
-def _sensors(points, rows, station, count, sensors, floor, settings, here=None, weights=None, ceiling=None):
+def _sensors(points, rows, station, count, sensors, floor, settings, here=None, weights=None):
     """Known sensor positions of ``count`` stations, with the unknown ones estimated from the points ``rows``
-    of ``points`` (``None``: all of them; ``station`` is each point's station). Only the stations ``here``
-    (``None``: all) are estimated; the others stay NaN."""
+    of ``points`` (``None``: all of them; ``station`` is each point's station), and the indices of those
+    estimated. Only the stations ``here`` (``None``: all) are estimated; the others stay NaN."""
     out = np.full((count, 3), np.nan)
     if sensors is not None:
         known = np.asarray(sensors, dtype=np.float64)[:count]
@@ -399,17 +400,28 @@ def _sensors(points, rows, station, count, sensors, floor, settings, here=None, 
         if away.any():
             log.info("%d station(s) stand on another storey: their sensors are not estimated here", away.sum())
         unknown &= ~away
+    fill = np.zeros(0, dtype=np.int64)
     if unknown.any():
-        estimated = estimate_sensors(points, station, floor=floor, settings=settings, rows=rows, weights=weights,
-                                     ceiling=ceiling)
+        estimated = estimate_sensors(points, station, floor=floor, settings=settings, rows=rows, weights=weights)
         fill = np.flatnonzero(unknown[:len(estimated)])
         out[fill] = estimated[fill]
         log.info("sensor positions of %d station(s) estimated from their points", len(fill))
-    return out
+    return out, fill
 
 
-def _stations(points, low, high, station, sensors, floor, settings, here=None, weights=None, ceiling=None):
-    """The sensors and the stations' points sorted around them (:func:`.sort_stations`).
+@dataclass(frozen=True)
+class _Located:
+    """The sensors (those estimated at the assumed height), the stations' points sorted around them, which
+    were estimated, and the traced sample's weights (``None``: each point stands for itself)."""
+
+    sensors: np.ndarray
+    stations: object
+    estimated: np.ndarray
+    weights: object
+
+
+def _stations(points, low, high, station, sensors, floor, settings, here=None, weights=None):
+    """The sensors and the stations' points sorted around them (:func:`.sort_stations`): a :class:`_Located`.
 
     Unknown sensors of the stations ``here`` are estimated (:func:`_sensors`) from the points that are traced,
     those from height ``low`` to ``high``: all the storey's points when there are at most ``ray_points``, an
@@ -418,9 +430,20 @@ def _stations(points, low, high, station, sensors, floor, settings, here=None, w
     count = int(np.max(station)) + 1 if station is not None and len(station) else 1
     sample = ray_sample(points, station=station, settings=settings)
     weights = None if weights is None else np.asarray(weights)[::sample_stride(len(points), settings)]
-    sensors = _sensors(sample[0], _storey_rows(sample[0], low, high), sample[1], count, sensors, floor, settings,
-                       here, weights, ceiling)
-    return sensors, sort_stations(points, station=station, sensors=sensors, settings=settings, sample=sample)
+    sensors, estimated = _sensors(sample[0], _storey_rows(sample[0], low, high), sample[1], count, sensors, floor,
+                                  settings, here, weights)
+    stations = sort_stations(points, station=station, sensors=sensors, settings=settings, sample=sample)
+    return _Located(sensors, stations, estimated, weights)
+
+
+def _heights(located, storey, settings):
+    """The sensors of ``located`` with the estimated ones' heights fitted to their points on ``storey``'s
+    ceiling (:func:`.trace_rays.fit_heights`), and the stations sorted around them."""
+    if not len(located.estimated):
+        return located.sensors, located.stations
+    sensors = fit_heights(located.stations, located.sensors, floor=storey.floor, ceiling=storey.ceiling,
+                          settings=settings, weights=located.weights, which=located.estimated)
+    return sensors, with_heights(located.stations, sensors)
 
 
 def _storey_rows(points, low, high, *, slabs=(), band=0.0):
@@ -488,8 +511,11 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
         # the sensors are estimated, and each station's points sorted around its sensor, in the pool while the
         # walls' points are taken, indexed and gathered in this thread
         ahead = lambda: _stations(points, low, high, station, sensors, storey.floor, settings,  # noqa: E731
-                                  here, weights, storey.ceiling)
+                                  here, weights)
         known = pool.submit(ahead) if pool is not None else None
+        # the estimated sensors' heights are fitted once they are placed, while the walls' evidence (which needs
+        # their plan positions only) is worked out; the rays need them
+        fitted = pool.submit(lambda: _heights(known.result(), storey, settings)) if pool is not None else None
         # the rows of the walls' points (None: all of them), indexed without a copy
         index = PlanIndex(points, cell=settings.index_cell,
                           rows=_storey_rows(points, low, high, slabs=(storey.floor, storey.ceiling),
@@ -499,12 +525,13 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
         # as one); the rest of what each wall shows without rays (its faces fitted, its recesses and leaves) is
         # worked out in the pool meanwhile, each job waiting for the sensors (their job, queued first, is running)
         if pool is None:
-            sensors, stations = ahead()
-            evidence = [_wall_evidence(_gather(points, index, f, settings), f, station, lambda: sensors, settings)
-                        for f in frames]
+            located = ahead()
+            evidence = [_wall_evidence(_gather(points, index, f, settings), f, station, lambda: located.sensors,
+                                       settings) for f in frames]
             del index
+            sensors, stations = _heights(located, storey, settings)
         else:
-            sensors_of = lambda: known.result()[0]  # noqa: E731
+            sensors_of = lambda: known.result().sensors  # noqa: E731
             pending = []
             for f in frames:
                 # a gathered wall waits in the queue with all its cells' points: at most one a thread waits
@@ -513,8 +540,8 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
                 pending.append(pool.submit(_wall_evidence, _gather(points, index, f, settings), f, station,
                                            sensors_of, settings))
             del index           # its sorted rows are not needed any more
-            sensors, stations = known.result()
             evidence = [p.result() for p in pending]
+            sensors, stations = fitted.result()
         crossings = trace_rays(points, [e.frame for e in evidence], station=station, sensors=sensors,
                                settings=settings, extend=settings.max_fragment_gap, pool=pool, stations=stations)
         found = largest_first(pool, lambda w: _wall_openings(*w, mine, settings), list(zip(evidence, crossings)),

@@ -54,22 +54,21 @@ def _clear_sectors(sector, radius, z, on_ceiling, ceiling, guess, settings):
     s = settings
     n = s.sensor_fit_sectors
     far = s.sensor_fit_outer + s.sensor_fit_margin
-    reach = np.zeros(n)
-    np.maximum.at(reach, sector[on_ceiling], radius[on_ceiling])
+    seen_far = np.bincount(sector[on_ceiling & (radius > far)], minlength=n) > 0
     # a point at height z and radius r hides the ceiling beyond r * (ceiling - guess) / (z - guess) from the sensor
     stops = ~on_ceiling & (z < ceiling) & (radius < far) & ((z - guess) * far > radius * (ceiling - guess))
-    blocked = np.zeros(n, dtype=bool)
-    blocked[sector[stops]] = True
-    clear = (reach > far) & ~blocked
+    blocked = np.bincount(sector[stops], minlength=n) > 0
+    clear = seen_far & ~blocked
     # and so did both neighbours: a wall's corner cutting a sector's ring short is not inside the sector
     return clear & np.roll(clear, 1) & np.roll(clear, -1)
 
 
-def _best_height(r, weight, low, high, step):
+def _best_height(r, weight, low, high, step, near=None):
     """The ceiling height above the sensor, from ``low`` to ``high`` to within ``step``, whose elevations spread
-    most evenly (:func:`_misfit`), searched coarse to fine; and its misfit."""
-    best, span = 0.5 * (low + high), 0.5 * (high - low)
-    for scale in (50.0, 5.0, 1.0):
+    most evenly (:func:`_misfit`), searched coarse to fine (only finely around ``near``, when given); and its
+    misfit."""
+    best, span = (0.5 * (low + high), 0.5 * (high - low)) if near is None else (near, 50.0 * step)
+    for scale in ((50.0, 5.0, 1.0) if near is None else (5.0, 1.0)):
         heights = np.arange(max(best - span, low), min(best + span, high) + 0.5 * scale * step, scale * step)
         misfit = _misfit(r, weight, heights)
         best, span = float(heights[np.argmin(misfit)]), scale * step
@@ -84,17 +83,16 @@ def fit_sensor_height(points, plan, *, floor, ceiling, settings, weights=None):
     """
     s = settings
     points = np.asarray(points, dtype=np.float64)
-    weight = np.ones(len(points)) if weights is None else np.asarray(weights, dtype=np.float64)
-    z = points[:, 2]
-    # only the ceiling shows how far a sector was seen; only what stands near the sensor and above the floor
-    # may hide it
+    far = s.sensor_fit_outer + s.sensor_fit_margin
+    x, y, z = points[:, 0] - plan[0], points[:, 1] - plan[1], points[:, 2]
+    # only the ceiling shows how far a sector was seen; only what stands near the sensor may hide it
+    keep = (np.abs(z - ceiling) <= s.sensor_fit_band) | ((np.abs(x) < far) & (np.abs(y) < far))
+    x, y, z = x[keep], y[keep], z[keep]
+    weight = np.ones(len(z)) if weights is None else np.asarray(weights, dtype=np.float64)[keep]
     on_ceiling = np.abs(z - ceiling) <= s.sensor_fit_band
-    d = points[:, :2] - np.asarray(plan, dtype=np.float64)
-    radius = np.hypot(d[:, 0], d[:, 1])
-    keep = on_ceiling | (radius < s.sensor_fit_outer + s.sensor_fit_margin)
-    d, radius, z, on_ceiling, weight = d[keep], radius[keep], z[keep], on_ceiling[keep], weight[keep]
-    sector = (np.floor((np.arctan2(d[:, 1], d[:, 0]) + np.pi) / (2 * np.pi) * s.sensor_fit_sectors)
-              .astype(np.int64) % s.sensor_fit_sectors)
+    radius = np.hypot(x, y)
+    sector = (np.floor((np.arctan2(y, x) + np.pi) * (s.sensor_fit_sectors / (2 * np.pi))).astype(np.int64)
+              % s.sensor_fit_sectors)
     in_ring = on_ceiling & (radius >= s.sensor_fit_inner) & (radius <= s.sensor_fit_outer)
     guess, height, clear = floor + s.sensor_height, None, None
     for _ in range(2):          # the clear sectors found with the assumed height, then with the fitted one
@@ -108,10 +106,13 @@ def fit_sensor_height(points, plan, *, floor, ceiling, settings, weights=None):
                       plan[1], len(ring))
             return height
         ring = ring[np.argsort(radius[ring])]
-        ring = ring[::max(1, len(ring) // s.sensor_fit_sample)]     # an even sample spreads as all of them do
+        # their radii at evenly spaced shares of them (weighted) stand for them all
+        share = np.cumsum(weight[ring])
+        at = np.searchsorted(share, (np.arange(s.sensor_fit_quantiles) + 0.5) / s.sensor_fit_quantiles * share[-1])
+        r = radius[ring][np.minimum(at, len(ring) - 1)]
         # the sensor between the floor and the ceiling
-        above, misfit = _best_height(radius[ring], weight[ring], s.sensor_fit_step, ceiling - floor - s.sensor_fit_step,
-                                     s.sensor_fit_step)
+        above, misfit = _best_height(r, np.ones(len(r)), s.sensor_fit_step, ceiling - floor - s.sensor_fit_step,
+                                     s.sensor_fit_step, near=None if height is None else ceiling - guess)
         if misfit > s.sensor_fit_misfit:
             log.debug("sensor at (%.2f, %.2f): its ceiling points spread unevenly in elevation (misfit %.4f): "
                       "height not fitted", plan[0], plan[1], misfit)

@@ -83,8 +83,8 @@ class OpeningSettings:
                                      low=0.005, high=0.5)
     sensor_fit_points: int = setting(200, "Fewer ceiling points in clear sectors fit no height: sensor_height "
                                      "is assumed.", low=10, high=10**8)
-    sensor_fit_sample: int = setting(5000, "At most about this many of them (an even sample) are fitted.",
-                                     low=100, high=10**8)
+    sensor_fit_quantiles: int = setting(500, "... fitted through their radii at this many evenly spaced shares "
+                                        "of them.", low=20, high=10**6)
     sensor_fit_step: float = setting(0.002, "Step (m) of the heights tried.", low=0.0005, high=0.1)
     sensor_fit_misfit: float = setting(0.01, "A fit whose elevations spread less evenly than this (the root "
                                        "mean square difference between their cumulative share and an even "

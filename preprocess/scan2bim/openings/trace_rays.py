@@ -29,7 +29,7 @@ the points, not with points times walls.
 """
 import logging
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import shapely
@@ -58,14 +58,13 @@ class WallRays:
     views: tuple = ()
 
 
-def estimate_sensors(points, station, *, floor, settings, rows=None, weights=None, ceiling=None):
+def estimate_sensors(points, station, *, floor, settings, rows=None, weights=None):
     """Sensor positions estimated from each station's points: ``(s, 3)`` float64.
 
     A scanner's rays converge above it, so its points on the ceiling are
-    densest right above the sensor: the plan position is that density peak. The
-    height is fitted to how its points spread over the ``ceiling`` (local z;
-    :func:`.fit_sensor_height`), or is ``sensor_height`` above ``floor`` where
-    that cannot be done (no ceiling given, too little of it seen, or a poor fit). ``station`` may be ``None``
+    densest right above the sensor: the plan position is that density peak; the
+    height is ``sensor_height`` above ``floor`` (:func:`fit_heights` then fits it
+    where it can). ``station`` may be ``None``
     (one station). A station without points gets NaN. ``rows`` (optional,
     increasing) takes only those rows of ``points`` (and of ``station``), without copying them.
     ``weights`` (optional, per point of ``points``) is how many points each stands for: the
@@ -81,24 +80,12 @@ def estimate_sensors(points, station, *, floor, settings, rows=None, weights=Non
     >>> estimate_sensors(ceiling, None, floor=0.0, settings=OpeningSettings()).round(1).tolist()
     [[1.0, 2.0, 1.5]]
     """
-    size = len(points) if rows is None else len(rows)
-    station = (np.zeros(size, dtype=np.int32) if station is None else np.asarray(station) if rows is None
-               else np.asarray(station)[rows])
-    count = int(station.max()) + 1 if len(station) else 0
+    count, groups = _by_station(len(points), station, rows)
     out = np.full((count, 3), np.nan)
-    # one pass over the points: sorted by station once (if they are not in station order), not a mask per station
-    order = _stable_order(station) if count > 1 else None
-    bounds = np.searchsorted(station if order is None else station[order], np.arange(count + 1))
-    for s in range(count):
-        a, b = int(bounds[s]), int(bounds[s + 1])
-        if b == a:
-            continue
-        mine = slice(a, b) if order is None else order[a:b]
-        if rows is not None:
-            mine = np.asarray(rows)[mine]
+    for s, mine in groups:
         z = points[mine, 2]                      # the heights first: only the top fifth is gathered whole
         high = np.flatnonzero(z >= np.quantile(z, 0.8))
-        picked = high + a if isinstance(mine, slice) else mine[high]
+        picked = high + mine.start if isinstance(mine, slice) else mine[high]
         top = points[picked]
         weight = None if weights is None else np.asarray(weights)[picked].astype(np.float64)   # not all converted
         ij = np.floor(top[:, :2] / settings.sensor_cell).astype(np.int64)
@@ -114,13 +101,49 @@ def estimate_sensors(points, station, *, floor, settings, rows=None, weights=Non
             close = np.hypot(*(top[:, :2] - peak).T) <= 2.0 * settings.sensor_cell
             peak = np.array([_median(top[close, k], None if weight is None else weight[close]) for k in (0, 1)])
         out[s, :2] = peak
-        height = None
-        if ceiling is not None:
-            own = points[mine]
-            height = fit_sensor_height(own, out[s, :2], floor=floor, ceiling=ceiling, settings=settings,
-                                       weights=None if weights is None else np.asarray(weights)[mine])
-        out[s, 2] = floor + (settings.sensor_height if height is None else height)
+        out[s, 2] = floor + settings.sensor_height
     return out
+
+
+def fit_heights(stations, sensors, *, floor, ceiling, settings, weights=None, which=None):
+    """``sensors`` (a copy) with the heights of the stations ``which`` (indices; ``None``: all) fitted to how
+    their points in ``stations`` (:func:`sort_stations`) spread over the ``ceiling``
+    (:func:`.fit_sensor_height`); where that cannot be done (too little of the ceiling seen, or a poor fit) the
+    height stays. ``weights`` (optional, per point of ``stations.pts``) is how many points each stands for."""
+    out = np.array(sensors, dtype=np.float64)
+    wanted = set(range(len(out)) if which is None else (int(k) for k in which))
+    fitted = 0
+    for k, sensor, ids, rel in zip(stations.station, stations.sensors, stations.ids, stations.rel):
+        if k not in wanted:
+            continue
+        # the offsets from the sensor are the points seen from a sensor at (0, 0, 0)
+        height = fit_sensor_height(rel, (0.0, 0.0), floor=floor - sensor[2], ceiling=ceiling - sensor[2],
+                                   settings=settings, weights=None if weights is None else np.asarray(weights)[ids])
+        if height is not None:
+            out[k, 2] = floor + height
+            fitted += 1
+    log.info("sensor heights of %d of %d station(s) fitted to their ceiling points", fitted, len(wanted))
+    return out
+
+
+def _by_station(size, station, rows):
+    """The number of stations and, for each with points, ``(s, rows of s)``: a slice when the rows are in
+    station order, else an index array (into the full arrays, through ``rows`` when given). One pass: the
+    stations are sorted once, not masked one by one."""
+    station = (np.zeros(len(rows) if rows is not None else size, dtype=np.int32) if station is None
+               else np.asarray(station) if rows is None else np.asarray(station)[rows])
+    count = int(station.max()) + 1 if len(station) else 0
+    order = _stable_order(station) if count > 1 else None
+    bounds = np.searchsorted(station if order is None else station[order], np.arange(count + 1))
+
+    def groups():
+        for s in range(count):
+            a, b = int(bounds[s]), int(bounds[s + 1])
+            if b == a:
+                continue
+            mine = slice(a, b) if order is None else order[a:b]
+            yield s, (mine if rows is None else np.asarray(rows)[mine])
+    return count, groups()
 
 
 def _median(values, weights):
@@ -239,6 +262,15 @@ class Stations:
     ids: tuple
     rel: tuple
     az: tuple
+    station: tuple = ()     #: the station index of each
+
+
+def with_heights(stations, sensors):
+    """``stations`` around the sensors ``sensors`` (``(s, 3)``), whose plan positions are the same but heights
+    may differ: only the offsets' heights change, so the order by azimuth stands."""
+    moved = [(sensors[k], rel if sensors[k][2] == sensor[2] else rel - np.array([0.0, 0.0, sensors[k][2] - sensor[2]]))
+             for k, sensor, rel in zip(stations.station, stations.sensors, stations.rel)]
+    return replace(stations, sensors=tuple(m[0] for m in moved), rel=tuple(m[1] for m in moved))
 
 
 def sample_stride(count, settings):
@@ -265,7 +297,7 @@ def sort_stations(points, *, station, sensors, settings, sample=None):
     order = _stable_order(st)
     order = np.arange(len(st)) if order is None else order
     bounds = np.searchsorted(st[order], np.arange(len(sensors) + 1))
-    out = ([], [], [], [])
+    out = ([], [], [], [], [])
     for s, sensor in enumerate(sensors):
         if not (np.all(np.isfinite(sensor)) and bounds[s + 1] > bounds[s]):
             continue
@@ -273,7 +305,7 @@ def sort_stations(points, *, station, sensors, settings, sample=None):
         rel = pts[ids] - sensor
         az = np.arctan2(rel[:, 1], rel[:, 0])
         by_az = np.argsort(az)
-        for part, value in zip(out, (sensor, ids[by_az], rel[by_az], az[by_az])):
+        for part, value in zip(out, (sensor, ids[by_az], rel[by_az], az[by_az], s)):
             part.append(value)
     return Stations(pts, *(tuple(part) for part in out))
 

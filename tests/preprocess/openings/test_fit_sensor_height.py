@@ -4,7 +4,7 @@ import pytest
 
 from scan2bim.openings.fit_sensor_height import fit_sensor_height
 from scan2bim.openings.settings import OpeningSettings
-from scan2bim.openings.trace_rays import estimate_sensors
+from scan2bim.openings.trace_rays import estimate_sensors, fit_heights, sort_stations, with_heights
 
 SETTINGS = OpeningSettings()
 ROOM = ((-3.0, -2.5, 0.0), (3.5, 2.5, 2.7))     # a room's corners: floor at 0, ceiling at 2.7 m
@@ -57,12 +57,17 @@ def test_a_sensor_in_a_room_too_small_for_a_clear_ring_of_ceiling_fits_no_height
     assert fit_sensor_height(points, (0.0, 0.0), floor=0.0, ceiling=2.7, settings=SETTINGS) is None
 
 
-def test_estimated_sensors_take_the_fitted_height_and_the_assumed_one_without_a_ceiling():
-    points = scan((0.4, 0.2, 1.2), seed=6)
-    with_ceiling = estimate_sensors(points, None, floor=0.0, ceiling=2.7, settings=SETTINGS)
-    assert np.allclose(with_ceiling[0, :2], (0.4, 0.2), atol=0.03) and abs(with_ceiling[0, 2] - 1.2) <= 0.02
-    without = estimate_sensors(points, None, floor=0.0, settings=SETTINGS)
-    assert without[0, 2] == SETTINGS.sensor_height
+def test_estimated_sensors_stand_at_the_assumed_height_until_their_heights_are_fitted_station_by_station():
+    low, high = scan((0.4, 0.2, 1.2), seed=6), scan((-1.0, 1.5, 1.7), seed=8)
+    points, station = np.vstack([low, high]), np.repeat([0, 1], [len(low), len(high)])
+    placed = estimate_sensors(points, station, floor=0.0, settings=SETTINGS)
+    assert np.allclose(placed[:, :2], [(0.4, 0.2), (-1.0, 1.5)], atol=0.01)
+    assert placed[:, 2].tolist() == [SETTINGS.sensor_height] * 2
+    stations = sort_stations(points, station=station, sensors=placed, settings=SETTINGS)
+    fitted = fit_heights(stations, placed, floor=0.0, ceiling=2.7, settings=SETTINGS)
+    assert np.allclose(fitted[:, 2], [1.2, 1.7], atol=0.02) and np.array_equal(fitted[:, :2], placed[:, :2])
+    only_second = fit_heights(stations, placed, floor=0.0, ceiling=2.7, settings=SETTINGS, which=[1])
+    assert only_second[0, 2] == SETTINGS.sensor_height and abs(only_second[1, 2] - 1.7) <= 0.02
 
 
 def test_in_a_voxel_reduced_cloud_the_height_is_found_when_each_voxel_counts_its_points():
@@ -73,3 +78,13 @@ def test_in_a_voxel_reduced_cloud_the_height_is_found_when_each_voxel_counts_its
     points, _station, counts = sums.result(with_counts=True)
     fitted = fit_sensor_height(points, (0.4, 0.2), floor=0.0, ceiling=2.7, settings=SETTINGS, weights=counts)
     assert abs(fitted - 1.35) <= 0.02
+
+
+def test_stations_moved_to_their_fitted_heights_keep_their_points_and_order_with_offsets_from_the_new_height():
+    points = scan((0.4, 0.2, 1.2), seed=9)
+    placed = estimate_sensors(points, None, floor=0.0, settings=SETTINGS)
+    stations = sort_stations(points, station=None, sensors=placed, settings=SETTINGS)
+    moved = with_heights(stations, fit_heights(stations, placed, floor=0.0, ceiling=2.7, settings=SETTINGS))
+    (sensor,), (rel,), (ids,) = moved.sensors, moved.rel, moved.ids
+    assert abs(sensor[2] - 1.2) <= 0.02 and np.array_equal(ids, stations.ids[0])
+    assert np.allclose(rel, points[ids] - sensor)
