@@ -6,6 +6,7 @@ door's swing lives here.
 """
 from dataclasses import dataclass
 
+from ..errors import ConfigError
 from ..settings import section, setting
 
 
@@ -235,3 +236,9 @@ class OpeningSettings:
                               "open) or around the cells \"rays\" passed through (sparse scans, where an empty "
                               "cell may just be unscanned and a hole runs on beyond its opening).",
                               choices=("hole", "rays"))
+
+    def __post_init__(self):
+        if self.sensor_fit_inner >= self.sensor_fit_outer:
+            raise ConfigError("openings.sensor_fit_inner (%g m) must be less than openings.sensor_fit_outer (%g m): "
+                              "the ring of ceiling a sensor's height is fitted to would be empty; set it smaller in "
+                              "[openings]" % (self.sensor_fit_inner, self.sensor_fit_outer))

@@ -88,3 +88,12 @@ def test_stations_moved_to_their_fitted_heights_keep_their_points_and_order_with
     (sensor,), (rel,), (ids,) = moved.sensors, moved.rel, moved.ids
     assert abs(sensor[2] - 1.2) <= 0.02 and np.array_equal(ids, stations.ids[0])
     assert np.allclose(rel, points[ids] - sensor)
+
+
+def test_settings_whose_ring_is_inside_out_are_refused_when_they_load(tmp_path):
+    from scan2bim.errors import ConfigError
+    from scan2bim.settings import load_settings
+    path = tmp_path / "ring.toml"
+    path.write_text("[openings]\nsensor_fit_inner = 1.0\nsensor_fit_outer = 0.5\n", encoding="utf-8")
+    with pytest.raises(ConfigError, match="sensor_fit_inner .* must be less than openings.sensor_fit_outer"):
+        load_settings(path).get("openings")
