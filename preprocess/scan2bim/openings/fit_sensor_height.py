@@ -29,22 +29,20 @@ import numpy as np
 log = logging.getLogger(__name__)
 
 
-def _misfit(r, weight, heights):
+def _misfit(r, heights):
     """For each candidate ceiling height above the sensor in ``heights``, how far the elevations of the
-    ceiling points at radii ``r`` (sorted, increasing; ``weight`` each) are from evenly spread: the root mean
-    square of their departure from a straight line through them against their rank, over their range.
+    ceiling points at radii ``r`` (sorted, increasing, each standing for an equal share of them) are from
+    evenly spread: the root mean square of their departure from a straight line through them against their
+    rank, over their range.
 
     Only the line's straightness counts, not where it starts and ends, so the beam's rows of elevation need
     not line up with the ring's edges.
     """
-    q = (np.cumsum(weight) - 0.5 * weight) / np.sum(weight)       # each point's share, outermost last
-    share = weight / np.sum(weight)
-    dq = q - np.dot(share, q)
+    dq = (np.arange(len(r)) + 0.5) / len(r) - 0.5                  # each point's share from the middle
     e = np.arctan(np.divide.outer(np.asarray(heights, dtype=np.float64), r))   # one row per candidate height
-    rest = e - (e @ share)[:, None]
-    slope = (rest @ (share * dq)) / np.dot(share * dq, dq)
-    rest -= slope[:, None] * dq
-    return np.sqrt((rest * rest) @ share) / np.maximum(e[:, 0] - e[:, -1], 1e-12)
+    rest = e - e.mean(axis=1)[:, None]
+    rest -= np.outer((rest @ dq) / (dq @ dq), dq)
+    return np.sqrt((rest * rest).mean(axis=1)) / np.maximum(e[:, 0] - e[:, -1], 1e-12)
 
 
 def _clear_sectors(sector, radius, z, on_ceiling, ceiling, guess, settings):
@@ -63,14 +61,14 @@ def _clear_sectors(sector, radius, z, on_ceiling, ceiling, guess, settings):
     return clear & np.roll(clear, 1) & np.roll(clear, -1)
 
 
-def _best_height(r, weight, low, high, step, near=None):
+def _best_height(r, low, high, step, near=None):
     """The ceiling height above the sensor, from ``low`` to ``high`` to within ``step``, whose elevations spread
     most evenly (:func:`_misfit`), searched coarse to fine (only finely around ``near``, when given); and its
     misfit."""
     best, span = (0.5 * (low + high), 0.5 * (high - low)) if near is None else (near, 50.0 * step)
     for scale in ((50.0, 5.0, 1.0) if near is None else (5.0, 1.0)):
         heights = np.arange(max(best - span, low), min(best + span, high) + 0.5 * scale * step, scale * step)
-        misfit = _misfit(r, weight, heights)
+        misfit = _misfit(r, heights)
         best, span = float(heights[np.argmin(misfit)]), scale * step
     return best, float(np.min(misfit))
 
@@ -86,10 +84,10 @@ def fit_sensor_height(points, plan, *, floor, ceiling, settings, weights=None):
     far = s.sensor_fit_outer + s.sensor_fit_margin
     x, y, z = points[:, 0] - plan[0], points[:, 1] - plan[1], points[:, 2]
     # only the ceiling shows how far a sector was seen; only what stands near the sensor may hide it
-    keep = (np.abs(z - ceiling) <= s.sensor_fit_band) | ((np.abs(x) < far) & (np.abs(y) < far))
-    x, y, z = x[keep], y[keep], z[keep]
-    weight = np.ones(len(z)) if weights is None else np.asarray(weights, dtype=np.float64)[keep]
     on_ceiling = np.abs(z - ceiling) <= s.sensor_fit_band
+    keep = on_ceiling | ((np.abs(x) < far) & (np.abs(y) < far))
+    x, y, z, on_ceiling = x[keep], y[keep], z[keep], on_ceiling[keep]
+    weight = np.ones(len(z)) if weights is None else np.asarray(weights, dtype=np.float64)[keep]
     radius = np.hypot(x, y)
     sector = (np.floor((np.arctan2(y, x) + np.pi) * (s.sensor_fit_sectors / (2 * np.pi))).astype(np.int64)
               % s.sensor_fit_sectors)
@@ -111,7 +109,7 @@ def fit_sensor_height(points, plan, *, floor, ceiling, settings, weights=None):
         at = np.searchsorted(share, (np.arange(s.sensor_fit_quantiles) + 0.5) / s.sensor_fit_quantiles * share[-1])
         r = radius[ring][np.minimum(at, len(ring) - 1)]
         # the sensor between the floor and the ceiling
-        above, misfit = _best_height(r, np.ones(len(r)), s.sensor_fit_step, ceiling - floor - s.sensor_fit_step,
+        above, misfit = _best_height(r, s.sensor_fit_step, ceiling - floor - s.sensor_fit_step,
                                      s.sensor_fit_step, near=None if height is None else ceiling - guess)
         if misfit > s.sensor_fit_misfit:
             log.debug("sensor at (%.2f, %.2f): its ceiling points spread unevenly in elevation (misfit %.4f): "

@@ -88,9 +88,9 @@ class OpeningSettings:
                                         "of them.", low=20, high=10**6)
     sensor_fit_step: float = setting(0.002, "Step (m) of the heights tried.", low=0.0005, high=0.1)
     sensor_fit_misfit: float = setting(0.01, "A fit whose elevations spread less evenly than this (the root "
-                                       "mean square difference between their cumulative share and an even "
-                                       "spread's) is refused: a scanner that does not step evenly in elevation. "
-                                       "sensor_height is assumed.", low=0.0001, high=1.0)
+                                       "mean square of their departure from a straight line against their "
+                                       "rank, over their range) is refused: a scanner that does not step evenly "
+                                       "in elevation. sensor_height is assumed.", low=0.0001, high=1.0)
     # find_holes
     cell: float = setting(0.04, "Cell size (m) of the wall-face rasters.", low=0.01, high=0.2)
     closing_cells: int = setting(1, "Gaps in a face's points up to twice this many cells are closed (sparse "
