@@ -80,12 +80,24 @@ def estimate_sensors(points, station, *, floor, settings, rows=None, weights=Non
     >>> estimate_sensors(ceiling, None, floor=0.0, settings=OpeningSettings()).round(1).tolist()
     [[1.0, 2.0, 1.5]]
     """
-    count, groups = _by_station(len(points), station, rows)
+    size = len(points) if rows is None else len(rows)
+    station = (np.zeros(size, dtype=np.int32) if station is None else np.asarray(station) if rows is None
+               else np.asarray(station)[rows])
+    count = int(station.max()) + 1 if len(station) else 0
     out = np.full((count, 3), np.nan)
-    for s, mine in groups:
+    # one pass over the points: sorted by station once (if they are not in station order), not a mask per station
+    order = _stable_order(station) if count > 1 else None
+    bounds = np.searchsorted(station if order is None else station[order], np.arange(count + 1))
+    for s in range(count):
+        a, b = int(bounds[s]), int(bounds[s + 1])
+        if b == a:
+            continue
+        mine = slice(a, b) if order is None else order[a:b]
+        if rows is not None:
+            mine = np.asarray(rows)[mine]
         z = points[mine, 2]                      # the heights first: only the top fifth is gathered whole
         high = np.flatnonzero(z >= np.quantile(z, 0.8))
-        picked = high + mine.start if isinstance(mine, slice) else mine[high]
+        picked = high + a if isinstance(mine, slice) else mine[high]
         top = points[picked]
         weight = None if weights is None else np.asarray(weights)[picked].astype(np.float64)   # not all converted
         ij = np.floor(top[:, :2] / settings.sensor_cell).astype(np.int64)
@@ -124,26 +136,6 @@ def fit_heights(stations, sensors, *, floor, ceiling, settings, weights=None, wh
             fitted += 1
     log.info("sensor heights of %d of %d station(s) fitted to their ceiling points", fitted, len(wanted))
     return out
-
-
-def _by_station(size, station, rows):
-    """The number of stations and, for each with points, ``(s, rows of s)``: a slice when the rows are in
-    station order, else an index array (into the full arrays, through ``rows`` when given). One pass: the
-    stations are sorted once, not masked one by one."""
-    station = (np.zeros(len(rows) if rows is not None else size, dtype=np.int32) if station is None
-               else np.asarray(station) if rows is None else np.asarray(station)[rows])
-    count = int(station.max()) + 1 if len(station) else 0
-    order = _stable_order(station) if count > 1 else None
-    bounds = np.searchsorted(station if order is None else station[order], np.arange(count + 1))
-
-    def groups():
-        for s in range(count):
-            a, b = int(bounds[s]), int(bounds[s + 1])
-            if b == a:
-                continue
-            mine = slice(a, b) if order is None else order[a:b]
-            yield s, (mine if rows is None else np.asarray(rows)[mine])
-    return count, groups()
 
 
 def _median(values, weights):
