@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.distance import cdist
 
+from ..handoff.model import EDGE_OUTWARD
 from .assign_pairs import assign_pairs
 from .ratios import f1_score, mean_or_nan, ratio
 
@@ -49,14 +50,10 @@ def _positions(openings):
     return np.array([o.position for o in openings], dtype=np.float64).reshape(-1, 2)
 
 
-#: which way each edge moves out of the opening: -1 back along the host or down, +1 on along it or up
-OUTWARD = {"start": -1.0, "end": 1.0, "sill": -1.0, "head": 1.0}
-
-
 def _edge(opening, edge, along):
     """Where ``edge`` of ``opening`` is: along ``along`` (the host's direction) for the jambs, height for the others."""
     if edge in ("start", "end"):
-        return float(np.dot(opening.position, along)) + OUTWARD[edge] * opening.width / 2.0
+        return float(np.dot(opening.position, along)) + EDGE_OUTWARD[edge] * opening.width / 2.0
     return opening.sill + (opening.height if edge == "head" else 0.0)
 
 
@@ -70,7 +67,7 @@ def _reaches(pairs, walls, tolerance):
             continue
         along = np.subtract(host.end, host.start) / max(host.length, 1e-12)
         for edge, reach in r.unseen_reach:
-            out = OUTWARD[edge] * (_edge(t, edge, along) - _edge(r, edge, along))
+            out = EDGE_OUTWARD[edge] * (_edge(t, edge, along) - _edge(r, edge, along))
             edges += 1
             held += bool(-tolerance <= out <= reach + tolerance)
     return edges, held

@@ -12,6 +12,10 @@ Point2 = Tuple[float, float]
 WINDOW = "window"
 DOOR = "door"
 
+#: which way each named edge of an opening moves out of it, as ``unseen_reach`` runs: back along the host's
+#: direction (start) or on along it (end), down (sill) or up (head)
+EDGE_OUTWARD = {"start": -1.0, "end": 1.0, "sill": -1.0, "head": 1.0}
+
 
 @dataclass(frozen=True)
 class Level:

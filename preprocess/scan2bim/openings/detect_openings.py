@@ -33,7 +33,7 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString
 
-from ..handoff.model import DOOR, Opening
+from ..handoff.model import DOOR, EDGE_OUTWARD, Opening
 from .classify_holes import classify_hole
 from .door_swing import door_swing
 from .find_closed_doors import find_closed_doors
@@ -108,11 +108,11 @@ def _unseen_reach(found):
     >>> _unseen_reach(f)
     (('end', 0.35), ('sill', 0.9))
     """
-    outward = {"u0": -1.0, "u1": 1.0, "v0": -1.0, "v1": 1.0}
     at = {"u0": found.u0, "u1": found.u1, "v0": found.v0, "v1": found.v1}
     limits = dict(found.limits)
     # in the order of the hand-off's unseen_edges
-    reach = {k: outward[k] * (limits[k] - at[k]) for k in _edges(found) if k in found.unseen and k in limits}
+    reach = {k: EDGE_OUTWARD[EDGE_NAMES[k]] * (limits[k] - at[k]) for k in _edges(found)
+             if k in found.unseen and k in limits}
     return tuple((EDGE_NAMES[k], round(r, 3) if r > 0 else 0.0) for k, r in reach.items())   # never -0.0
 
 

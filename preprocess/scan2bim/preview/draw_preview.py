@@ -16,6 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..handoff.model import EDGE_OUTWARD
+
 log = logging.getLogger(__name__)
 
 WALL_COLOUR = "#2b4c7e"
@@ -170,15 +172,16 @@ def _mark_unseen(ax, wall, opening):
     whose reach is known, a dotted red line runs along the wall as far as the opening may reach."""
     u, _ = _unit(wall)
     centre = np.asarray(opening.position)
-    outward = {"start": -u, "end": u}
     reach = dict(opening.unseen_reach)
     for edge in opening.unseen_edges:
-        at = centre + outward[edge] * opening.width / 2 if edge in outward else centre
+        jamb = edge in ("start", "end")
+        outward = EDGE_OUTWARD[edge] * u
+        at = centre + outward * opening.width / 2 if jamb else centre
         # on a white disc: red on an exterior wall's dark red would not be read
         ax.text(at[0], at[1], "?", color=UNSEEN_COLOUR, fontsize=8, fontweight="bold", ha="center", va="center",
                 zorder=8, bbox=dict(boxstyle="circle,pad=0.15", fc="white", ec=UNSEEN_COLOUR, lw=0.6))
-        if edge in outward and reach.get(edge, 0.0) > 0.0:
-            far = at + outward[edge] * reach[edge]
+        if jamb and reach.get(edge, 0.0) > 0.0:
+            far = at + outward * reach[edge]
             ax.plot([at[0], far[0]], [at[1], far[1]], color="white", lw=2.4, solid_capstyle="butt", zorder=7)
             ax.plot([at[0], far[0]], [at[1], far[1]], color=UNSEEN_COLOUR, lw=1.4, ls=(0, (1, 1)), zorder=7,
                     gid="unseen_reach")
