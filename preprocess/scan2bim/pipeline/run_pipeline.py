@@ -101,12 +101,10 @@ def _storey_walls(points, storey, settings, stages, first_id, sensors=None):
                        clean.interior, clean.columns, sensors=sensors, settings=ws)
     kept = stages.run("drop_furniture", name, len(found), drop_furniture, found, floor=storey.floor,
                       floor_seen=clean.floor_seen, free=clean.ceiling_seen, columns=clean.columns, settings=ws)
-    if ws.route == "regions":
-        lines = stages.run("trace_regions", name, len(kept), trace_regions, kept, clean.free, clean.interior,
-                           columns=clean.columns, ceiling_seen=clean.ceiling_seen, settings=ws)
-    else:
-        lines = stages.run("pair_faces", name, len(kept), pair_faces, kept, clean.free, clean.interior,
-                           columns=clean.columns, ceiling_seen=clean.ceiling_seen, sensors=sensors, settings=ws)
+    # only pairing tells furniture from an outer wall's other face by where the stations stood
+    route, own = (trace_regions, {}) if ws.route == "regions" else (pair_faces, {"sensors": sensors})
+    lines = stages.run(route.__name__, name, len(kept), route, kept, clean.free, clean.interior,
+                       columns=clean.columns, ceiling_seen=clean.ceiling_seen, settings=ws, **own)
     lines = stages.run("regularise_walls", name, len(lines), regularise_walls, lines, interior=clean.interior,
                        settings=ws)
     walls = stages.run("measure_walls", name, len(lines), measure_walls, lines, level=name, floor=storey.floor,
