@@ -165,6 +165,28 @@ def test_an_unseen_jamb_says_how_far_the_window_may_reach_before_the_wall_s_face
     assert seen.unseen_reach == ()
 
 
+def test_a_jamb_hidden_next_to_another_opening_may_reach_no_farther_than_that_opening():
+    rng = np.random.default_rng(9)
+    window, door = (1.2, 2.4, 0.9, 2.1), (3.3, 4.2, 0.0, 2.1)
+    # a wardrobe hides the wall between a window and a doorway, and the doorway's start: past the wardrobe's
+    # shadow the wall's face resumes only beyond the doorway (going right) or the window (going left)
+    x0, x1, front, top = 2.42, 3.4, 0.5, 2.2
+    scale = (SENSOR[1] - HALF) / (SENSOR[1] - front)
+    shadow = (SENSOR[0] + (x0 - SENSOR[0]) * scale, SENSOR[0] + (x1 - SENSOR[0]) * scale, 0.0,
+              SENSOR[2] + (top - SENSOR[2]) * scale)
+    points, station, sensors = _scan([face_grid(1, [window, door], rng=rng, hidden=[shadow]),
+                                      box_points(x0, x1, 0.4, front, 0.0, top), rays_through(window, SENSOR, rng=rng),
+                                      rays_through((shadow[1],) + door[1:], SENSOR, rng=rng)])
+    (w,), (d,) = detect_openings(points, [host_wall(exterior=True)], STOREY, station=station, sensors=sensors,
+                                 settings=SETTINGS)
+    w_end, d_start = w.position[0] + w.width / 2.0, d.position[0] - d.width / 2.0
+    assert w.unseen_edges == ("end",) and d.unseen_edges == ("start",)
+    # each may reach the other's edge, not through it to the face beyond
+    assert dict(w.unseen_reach)["end"] == pytest.approx(d_start - w_end, abs=0.005)
+    assert dict(d.unseen_reach)["start"] == pytest.approx(d_start - w_end, abs=0.005)
+    assert w_end <= 2.4 + 0.03 and d_start - dict(d.unseen_reach)["start"] <= 3.3
+
+
 def test_a_window_in_a_thick_wall_seen_only_on_its_reveals_and_sill_is_found():
     from dataclasses import replace
     rng = np.random.default_rng(10)
