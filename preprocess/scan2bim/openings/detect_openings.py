@@ -125,7 +125,9 @@ def _reach(found):
     """How far ``found``'s unseen edges can reach (its ``limits``, all of unseen edges), for its warning
     ("" if not known)."""
     parts = [REACH[k] % value for k, value in found.limits if k in _edges(found)]
-    return ": %s, where the wall's faces resume or the next opening begins" % ", ".join(parts) if parts else ""
+    if not parts:
+        return ""
+    return ": %s, where the wall's faces resume, the next opening begins or a wall meets it" % ", ".join(parts)
 
 
 #: hidden patches the warning names; the others are counted (all are logged at INFO)
@@ -356,7 +358,7 @@ def _wall_openings(evidence, crossing, walls, settings):
         found = [f for f in found if all(f is not o for o in over)]
         found.append(_Found(frame, DOOR, "open", hidden.u0, hidden.u1, 0.0, hidden.v1, 0, hidden.swing,
                             hidden.unseen))
-    found = _bounded(_apart(found))
+    found = _bounded(_apart(found), blocked, settings.junction_clearance)
     unseen = find_hidden_faces(rasters, settings=settings, openings=[(f.u0, f.u1, f.v0, f.v1) for f in found],
                                blocked=blocked)
     return found, unseen
@@ -383,23 +385,30 @@ def _apart(found):
     return sorted(kept, key=lambda f: f.u0)
 
 
-def _bounded(found):
+def _bounded(found, blocked, clearance):
     """``found`` (sorted along the wall, apart) with each unseen jamb's limit kept short of the next opening's
-    edge on that side: the wall's faces may resume only beyond the neighbour (its hole is no face either), but
-    an opening does not run into another one.
+    edge on that side, and of the face of a wall meeting the host there (or the host's end): the wall's faces
+    may resume only beyond them (a hole is no face, nor is the wall across), but an opening runs neither into
+    another one nor into a junction. ``blocked`` are the junctions' intervals along the wall, each widened by
+    ``clearance`` (:func:`_blocked`).
 
-    >>> a = _Found(None, "window", None, 1.0, 2.0, 0.9, 2.1, 5, None, unseen=("u1",), limits=(("u1", 4.2),))
+    >>> a = _Found(None, "window", None, 1.0, 2.0, 0.9, 2.1, 5, None, unseen=("u0", "u1"),
+    ...            limits=(("u0", 0.0), ("u1", 4.2)))
     >>> b = _Found(None, "door", "open", 3.6, 4.2, 0.0, 2.1, 5, None, unseen=("u0",), limits=(("u0", 1.0),))
-    >>> [f.limits for f in _bounded([a, b])]
-    [(('u1', 3.6),), (('u0', 2.0),)]
+    >>> [f.limits for f in _bounded([a, b], [(-math.inf, 0.25), (0.5, 0.75)], 0.25)]
+    [(('u0', 0.5), ('u1', 3.6)), (('u0', 2.0),)]
     """
     out = []
     for i, f in enumerate(found):
         limits = dict(f.limits)
-        if "u0" in f.unseen and i > 0:
-            limits["u0"] = max(limits.get("u0", -math.inf), found[i - 1].u1)
-        if "u1" in f.unseen and i + 1 < len(found):
-            limits["u1"] = min(limits.get("u1", math.inf), found[i + 1].u0)
+        if "u0" in f.unseen:
+            walls = [hi - clearance for lo, hi in blocked if hi <= f.u0]
+            limits["u0"] = max([limits.get("u0", -math.inf), found[i - 1].u1 if i > 0 else -math.inf] + walls)
+        if "u1" in f.unseen:
+            walls = [lo + clearance for lo, hi in blocked if lo >= f.u1]
+            limits["u1"] = min([limits.get("u1", math.inf), found[i + 1].u0 if i + 1 < len(found) else math.inf]
+                               + walls)
+        limits = {k: v for k, v in limits.items() if math.isfinite(v)}
         out.append(replace(f, limits=tuple(limits.items())) if limits != dict(f.limits) else f)
     return out
 

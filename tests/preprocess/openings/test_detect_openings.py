@@ -187,6 +187,24 @@ def test_a_jamb_hidden_next_to_another_opening_may_reach_no_farther_than_that_op
     assert w_end <= 2.4 + 0.03 and d_start - dict(d.unseen_reach)["start"] <= 3.3
 
 
+def test_a_jamb_hidden_next_to_a_junction_may_reach_no_farther_than_the_face_of_the_wall_meeting_the_host():
+    rng = np.random.default_rng(9)
+    hole = (1.2, 2.4, 0.9, 2.1)
+    # the wardrobe's shadow on the host runs to 3.64 m; a wall 0.2 m thick meets the host at 3.4 m, its face at 3.3
+    x0, x1, front, top = 2.42, 3.4, 0.5, 2.0
+    scale = (SENSOR[1] - HALF) / (SENSOR[1] - front)
+    shadow = (SENSOR[0] + (x0 - SENSOR[0]) * scale, SENSOR[0] + (x1 - SENSOR[0]) * scale, 0.0,
+              SENSOR[2] + (top - SENSOR[2]) * scale)
+    points, station, sensors = _scan([face_grid(1, [hole], rng=rng, hidden=[shadow]),
+                                      box_points(x0, x1, 0.4, front, 0.0, top), rays_through(hole, SENSOR, rng=rng)])
+    across = Wall("W2", "Level 0", (3.4, 0.0), (3.4, 3.0), 0.2, HEIGHT)
+    (w,), _ = detect_openings(points, [host_wall(exterior=True), across], STOREY, station=station,
+                              sensors=sensors, settings=SETTINGS)
+    end = w.position[0] + w.width / 2.0
+    assert w.unseen_edges == ("end",)
+    assert end + dict(w.unseen_reach)["end"] == pytest.approx(3.3, abs=0.005)
+
+
 def test_a_window_in_a_thick_wall_seen_only_on_its_reveals_and_sill_is_found():
     from dataclasses import replace
     rng = np.random.default_rng(10)
