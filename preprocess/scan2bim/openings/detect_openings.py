@@ -402,10 +402,10 @@ def _bounded(found, blocked, clearance):
     for i, f in enumerate(found):
         limits = dict(f.limits)
         if "u0" in f.unseen:
-            walls = [hi - clearance for lo, hi in blocked if hi <= f.u0]
+            walls = [float(hi) - clearance for lo, hi in blocked if hi <= f.u0]
             limits["u0"] = max([limits.get("u0", -math.inf), found[i - 1].u1 if i > 0 else -math.inf] + walls)
         if "u1" in f.unseen:
-            walls = [lo + clearance for lo, hi in blocked if lo >= f.u1]
+            walls = [float(lo) + clearance for lo, hi in blocked if lo >= f.u1]
             limits["u1"] = min([limits.get("u1", math.inf), found[i + 1].u0 if i + 1 < len(found) else math.inf]
                                + walls)
         limits = {k: v for k, v in limits.items() if math.isfinite(v)}

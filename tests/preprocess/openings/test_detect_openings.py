@@ -197,7 +197,7 @@ def test_a_jamb_hidden_next_to_a_junction_may_reach_no_farther_than_the_face_of_
               SENSOR[2] + (top - SENSOR[2]) * scale)
     points, station, sensors = _scan([face_grid(1, [hole], rng=rng, hidden=[shadow]),
                                       box_points(x0, x1, 0.4, front, 0.0, top), rays_through(hole, SENSOR, rng=rng)])
-    across = Wall("W2", "Level 0", (3.4, 0.0), (3.4, 3.0), 0.2, HEIGHT)
+    across = Wall("W2", "Level 0", (3.4, 0.0), (3.4, -3.0), 0.2, HEIGHT)     # no ray through the window meets it
     (w,), _ = detect_openings(points, [host_wall(exterior=True), across], STOREY, station=station,
                               sensors=sensors, settings=SETTINGS)
     end = w.position[0] + w.width / 2.0
