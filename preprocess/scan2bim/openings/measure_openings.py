@@ -184,9 +184,11 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
     got, unseen, faces, revealed = measure(hu0, hu1, hv0, hv1)
     # the hole's coarse rows may reach below the sill or above the head (and its columns beyond the jambs):
     # a face there is the wall under the window, not beside it, so the edges are measured again in the rows
-    # and columns of the opening just measured
+    # and columns of the opening just measured, which cover at least the rays through it (a face beside the
+    # window in the hole's columns gives its sill and head no edge of theirs)
     if got["u1"] - got["u0"] > 2 * c and got["v1"] - got["v0"] > 2 * c:
-        got, unseen, faces, revealed = measure(got["u0"], got["u1"], got["v0"], got["v1"])
+        again = _cover_rays(got, rays, around, settings) if rays is not None and through else got
+        got, unseen, faces, revealed = measure(again["u0"], again["u1"], again["v0"], again["v1"])
     elif hole.seed is not None:
         # the hole's rows were mostly wall (it grew along a shadow's edge above or below the opening): its
         # jambs came out at the middle; measured in the rows and columns rays crossed instead
@@ -307,15 +309,25 @@ def _far_jamb(near, frame, key, got, reach, rays, settings):
     return None
 
 
-def _cover_rays(edges, rays, box, settings):
-    """The edges moved out, where needed, to cover the rays that crossed the hole (they passed through it)
-    inside ``box`` (u0, u1, v0, v1)."""
+def _ray_box(rays, box, settings):
+    """The rectangle (u0, u1, v0, v1) the rays that crossed the hole inside ``box`` cover (their ``ray_quantile``
+    and its complement each way), or ``None`` if fewer than ``min_through_rays`` did."""
     u, v = np.concatenate([rays.u, rays.entry_u]), np.concatenate([rays.v, rays.entry_v])
     inside = (u >= box[0]) & (u <= box[1]) & (v >= box[2]) & (v <= box[3])
     if inside.sum() < settings.min_through_rays:
-        return edges
+        return None
     q = settings.ray_quantile
     u0, u1 = np.quantile(u[inside], [q, 1.0 - q])
     v0, v1 = np.quantile(v[inside], [q, 1.0 - q])
-    return {"u0": min(edges["u0"], float(u0)), "u1": max(edges["u1"], float(u1)),
-            "v0": min(edges["v0"], float(v0)), "v1": max(edges["v1"], float(v1))}
+    return float(u0), float(u1), float(v0), float(v1)
+
+
+def _cover_rays(edges, rays, box, settings):
+    """The edges moved out, where needed, to cover the rays that crossed the hole (they passed through it)
+    inside ``box`` (u0, u1, v0, v1)."""
+    covered = _ray_box(rays, box, settings)
+    if covered is None:
+        return edges
+    u0, u1, v0, v1 = covered
+    return {"u0": min(edges["u0"], u0), "u1": max(edges["u1"], u1),
+            "v0": min(edges["v0"], v0), "v1": max(edges["v1"], v1)}

@@ -172,3 +172,24 @@ def test_where_one_face_stops_short_at_a_shadow_the_jamb_is_the_other_face_s_edg
     m = measure_opening(_points(u, n, v), FRAME, hole, WallRays(ru, rv, np.zeros(0), np.zeros(0)),
                         settings=OpeningSettings())
     assert abs(m.u0 - 1.0) <= 0.02 and abs(m.u1 - 2.0) <= 0.02
+
+
+def test_a_hole_running_past_a_jamb_beside_a_shadow_is_measured_again_over_the_rays_not_a_thin_band():
+    # the hole ran 0.4 m past the start jamb, where a shelf hid the face beside the window at 0.75-0.85 m: in
+    # the hole's columns the faces there stop at the shelf's shadow, so the first measure puts the sill at
+    # 0.75 m and the head at 0.85 m. Measured again in that thin band alone, the start jamb's reveal had too few
+    # points and its face stopped at the shadow, 0.4 m out; measured again over the rays, it is the reveal
+    window = (1.0, 2.0, 0.3, 1.3)
+    u, n, v = _both_faces([window], hidden=[(0.6, 1.0, 0.75, 0.85)])
+    depth, height = np.meshgrid(np.arange(-0.07, 0.071, 0.035), np.arange(0.35, 1.26, 0.05))
+    across, along = np.meshgrid(np.arange(-0.07, 0.071, 0.035), np.arange(1.05, 1.96, 0.05))
+    u = np.r_[u, np.full(depth.size, 1.0), np.full(depth.size, 2.0), along.ravel(), along.ravel()]
+    n = np.r_[n, depth.ravel(), depth.ravel(), across.ravel(), across.ravel()]
+    v = np.r_[v, height.ravel(), height.ravel(), np.full(along.size, 0.3), np.full(along.size, 1.3)]
+    rng = np.random.default_rng(6)
+    ru, rv = rng.uniform(1.02, 1.98, 300), rng.uniform(0.32, 1.28, 300)
+    hole = Hole(THROUGH, 0.6, 2.0, 0.3, 1.3, 300, 0.5, seed=window, visible=(0.6, 2.0, 0.3, 1.3))
+    m = measure_opening(_points(u, n, v), FRAME, hole, WallRays(ru, rv, np.zeros(0), np.zeros(0)),
+                        settings=OpeningSettings())
+    assert abs(m.u0 - 1.0) <= 0.01 and abs(m.u1 - 2.0) <= 0.01
+    assert abs(m.v0 - 0.3) <= 0.01 and abs(m.v1 - 1.3) <= 0.01 and m.unseen == ()
