@@ -309,25 +309,15 @@ def _far_jamb(near, frame, key, got, reach, rays, settings):
     return None
 
 
-def _ray_box(rays, box, settings):
-    """The rectangle (u0, u1, v0, v1) the rays that crossed the hole inside ``box`` cover (their ``ray_quantile``
-    and its complement each way), or ``None`` if fewer than ``min_through_rays`` did."""
-    u, v = np.concatenate([rays.u, rays.entry_u]), np.concatenate([rays.v, rays.entry_v])
-    inside = (u >= box[0]) & (u <= box[1]) & (v >= box[2]) & (v <= box[3])
-    if inside.sum() < settings.min_through_rays:
-        return None
-    q = settings.ray_quantile
-    u0, u1 = np.quantile(u[inside], [q, 1.0 - q])
-    v0, v1 = np.quantile(v[inside], [q, 1.0 - q])
-    return float(u0), float(u1), float(v0), float(v1)
-
-
 def _cover_rays(edges, rays, box, settings):
     """The edges moved out, where needed, to cover the rays that crossed the hole (they passed through it)
     inside ``box`` (u0, u1, v0, v1)."""
-    covered = _ray_box(rays, box, settings)
-    if covered is None:
+    u, v = np.concatenate([rays.u, rays.entry_u]), np.concatenate([rays.v, rays.entry_v])
+    inside = (u >= box[0]) & (u <= box[1]) & (v >= box[2]) & (v <= box[3])
+    if inside.sum() < settings.min_through_rays:
         return edges
-    u0, u1, v0, v1 = covered
-    return {"u0": min(edges["u0"], u0), "u1": max(edges["u1"], u1),
-            "v0": min(edges["v0"], v0), "v1": max(edges["v1"], v1)}
+    q = settings.ray_quantile
+    u0, u1 = np.quantile(u[inside], [q, 1.0 - q])
+    v0, v1 = np.quantile(v[inside], [q, 1.0 - q])
+    return {"u0": min(edges["u0"], float(u0)), "u1": max(edges["u1"], float(u1)),
+            "v0": min(edges["v0"], float(v0)), "v1": max(edges["v1"], float(v1))}
