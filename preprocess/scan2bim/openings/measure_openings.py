@@ -78,7 +78,7 @@ def _edge(values, across, low, high, upper, settings):
     return float(np.quantile(per_row, q if upper else 1.0 - q))
 
 
-def _reveal(values, settings):
+def plane_median(values, settings):
     """The median of one reveal's points (a plane across the wall's thickness), or ``None``.
 
     ``None`` when fewer than ``min_reveal_points`` were seen, or when they do not
@@ -158,10 +158,10 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
                     edges[key].append(value)
         u, v = in_wall
         rows, cols = band(u, v)
-        reveal = {"u0": _reveal(u[rows & (u >= hu0 - s) & (u <= uc)], settings),
-                  "u1": _reveal(u[rows & (u >= uc) & (u <= hu1 + s)], settings),
-                  "v0": _reveal(v[cols & (v >= hv0 - s) & (v <= vc)], settings),
-                  "v1": _reveal(v[cols & (v >= vc) & (v <= hv1 + s)], settings)}
+        reveal = {"u0": plane_median(u[rows & (u >= hu0 - s) & (u <= uc)], settings),
+                  "u1": plane_median(u[rows & (u >= uc) & (u <= hu1 + s)], settings),
+                  "v0": plane_median(v[cols & (v >= hv0 - s) & (v <= vc)], settings),
+                  "v1": plane_median(v[cols & (v >= vc) & (v <= hv1 + s)], settings)}
         # a reveal lies where the faces stop: faces seen on the hole's side of it (each face that shows the
         # edge) put it inside solid wall, so it is a face's points the thickness band took in, not a jamb
         for key, upper in _FACE_BELOW.items():
@@ -277,7 +277,7 @@ def _far_jamb(near, frame, key, got, reach, rays, settings):
     """The reveal of the unseen jamb ``key`` (``"u0"`` or ``"u1"``) of the opening ``got``, beyond where it was
     measured and at most to ``reach`` (where the wall's faces resume), or ``None``.
 
-    A reveal is one plane across the wall's thickness (:func:`_reveal`) in the opening's rows, spanning at
+    A reveal is one plane across the wall's thickness (:func:`plane_median`) in the opening's rows, spanning at
     least ``far_reveal_depth`` of the thickness (a shelf side or a leaf's edge is thinner), with no ray through
     the wall within ``edge_search`` beyond it (beyond a jamb stands wall, not another opening). The nearest
     such plane to the opening is the jamb.
@@ -294,7 +294,7 @@ def _far_jamb(near, frame, key, got, reach, rays, settings):
     planes = np.floor((u - lo) / spread).astype(np.int64)
     for b in np.unique(planes)[::-1 if key == "u0" else 1]:
         mine = np.abs(planes - b) <= 1
-        at = _reveal(u[mine], settings)
+        at = plane_median(u[mine], settings)
         if at is None:
             continue
         depth = np.quantile(n[mine], [0.1, 0.9])
