@@ -25,9 +25,12 @@ when
   mostly face (``min_bound_share``); the head and at least one jamb were seen:
   the leaf sits in a frame, not in a niche reaching the wall's top.
 
-Its edges are where the face (or casing) resumes beside and above the leaf,
-within ``jamb_search`` of the leaf's last points (a jamb seen at a slant hides
-the leaf's edge), else where the leaf's points stop (medians over rows or
+Its jambs are their reveals where seen (the sides of the wall's opening
+between the face and the leaf: points on one plane across the thickness,
+shallower than the leaf, ``min_reveal_points`` of them); else, as its head,
+where the face (or casing) resumes beside and above the leaf, within
+``jamb_search`` of the leaf's last points (a jamb seen at a slant hides the
+leaf's edge), else where the leaf's points stop (medians over rows or
 columns); when both sides saw it, a jamb where a side saw the face resume
 is taken over a leaf's last points, two leaves' edges give the outermost, and
 the head is their average.
@@ -52,6 +55,7 @@ import numpy as np
 from scipy import ndimage
 
 from .find_holes import RECESS, Hole, cell_counts
+from .measure_openings import plane_median
 from .row_ends import row_ends
 
 
@@ -115,7 +119,12 @@ def _one_side(u, v, depth, frame, settings):
             continue
         edges = [_edge(lu[body], lv[body], cell, False), _edge(lu[body], lv[body], cell, True),
                  _edge(lv[cols], lu[cols], cell, True)]
-        # where the face (or casing) stops is the clear opening: the leaf's edge may hide behind the jamb
+        # a jamb's reveal (the side of the wall's opening, between the face and the leaf: shallower than the
+        # leaf) is the jamb itself; a sparse scan's last face column before it may stand a column's spacing out
+        leaf = float(np.median(depth[mine]))
+        shallow = mine & (depth < leaf - settings.min_recess) & (v >= sl[1].start * cell + cell) & (v <= v1 - cell)
+        revealed = [plane_median(u[shallow & (np.abs(u - edges[k]) <= cell)], settings) for k in (0, 1)]
+        # else where the face (or casing) stops is the clear opening: the leaf's edge may hide behind the jamb
         fu, fv = u[on_face], v[on_face]
         rows = (fv >= sl[1].start * cell + cell) & (fv <= edges[2] - cell)
         jambs = []                  # whether each jamb is where the face resumes (else the leaf's last points)
@@ -124,9 +133,11 @@ def _one_side(u, v, depth, frame, settings):
                 (fu, fv, rows & (fu <= edges[1] + settings.jamb_search) & (fu >= edges[1]), False),
                 (fv, fu, (fu >= edges[0] + cell) & (fu <= edges[1] - cell) & (fv >= edges[2])
                  & (fv <= edges[2] + settings.jamb_search), False))):
-            if keep.sum() >= settings.min_edge_points:
+            if k < 2 and revealed[k] is not None:
+                edges[k] = revealed[k]
+            elif keep.sum() >= settings.min_edge_points:
                 edges[k] = _edge(values[keep], across[keep], cell, upper)
-            jambs.append(bool(keep.sum() >= settings.min_edge_points))
+            jambs.append(bool(keep.sum() >= settings.min_edge_points or (k < 2 and revealed[k] is not None)))
         out.append(((edges[0], edges[1], 0.0, edges[2], share), tuple(jambs[:2])))
     return out
 

@@ -105,3 +105,19 @@ def test_a_closed_door_seen_from_both_sides_keeps_the_jamb_one_side_saw_where_th
     side = np.r_[np.ones(left.u.size), -np.ones(right.u.size)]
     (door,) = find_closed_doors(both, side, frame, settings=OpeningSettings())
     assert abs(door.u0 - 1.5) <= 0.02 and abs(door.u1 - 2.4) <= 0.02
+
+
+def test_a_closed_door_seen_between_sparse_scan_columns_is_measured_on_its_reveals_not_the_last_columns():
+    rng = np.random.default_rng(17)
+    # a far station's columns on the face fall 9 cm apart: the last ones beside the door stand 6 and 3 cm out
+    # from its jambs. Its reveals, between the face and the leaf 6 cm behind it, are the jambs themselves
+    u, v = [g.ravel() for g in np.meshgrid(np.arange(0.05, 5.0, 0.09), np.arange(STEP / 2, 2.5, STEP))]
+    keep = ~((u > DOOR[0]) & (u < DOOR[1]) & (v < DOOR[3]))
+    face = np.column_stack([u[keep], np.full(keep.sum(), 0.1) + rng.normal(0, 0.002, keep.sum()), v[keep]])
+    depth, height = [g.ravel() for g in np.meshgrid(np.arange(0.012, 0.05, 0.008), np.arange(0.05, 2.05, 0.05))]
+    reveals = [np.column_stack([np.full(depth.size, at), 0.1 - depth, height]) for at in DOOR[:2]]
+    windows, doors = _detect([face, _leaf(0.04, rng), *reveals], [0, 0, 0, 0])
+    assert windows == ()
+    (d,) = doors
+    assert d.state == "closed"
+    assert abs(d.position[0] - d.width / 2.0 - DOOR[0]) <= 0.01 and abs(d.width - 0.9) <= 0.01
