@@ -32,8 +32,9 @@ where the face (or casing) resumes beside and above the leaf, within
 ``jamb_search`` of the leaf's last points (a jamb seen at a slant hides the
 leaf's edge), else where the leaf's points stop (medians over rows or
 columns); when both sides saw it, a jamb where a side saw the face resume
-is taken over a leaf's last points, two leaves' edges give the outermost, and
-the head is their average.
+is taken over a leaf's last points, two faces' edges give the innermost (no
+face reaches into the opening), two leaves' edges the outermost, and the head
+is their average.
 
 >>> import numpy as np
 >>> from scan2bim.handoff.model import Wall
@@ -146,18 +147,18 @@ def _merge_sides(a, b):
     """One closed door from what the two sides saw of it, ``(rectangle, (jamb seen at u0, at u1))`` each.
 
     A jamb where a side saw the face resume beats the leaf's last points (a jamb seen at a slant hides
-    the leaf's edge); two of a kind are averaged, except two leaves' edges, where the outermost is taken
-    (the hidden part of a leaf is never seen, the rest always is). The head and share are averaged.
+    the leaf's edge). Of two faces' edges the innermost is taken: no face reaches into the opening, and a
+    face's last points stand out from the jamb by up to its scan's spacing. Of two leaves' edges the
+    outermost is taken (the hidden part of a leaf is never seen, the rest always is). The head and share
+    are averaged.
     """
     (ra, ja), (rb, jb) = a, b
     jambs = []
-    for k, outer in ((0, min), (1, max)):
+    for k, outer, inner in ((0, min, max), (1, max, min)):
         if ja[k] != jb[k]:
             jambs.append(ra[k] if ja[k] else rb[k])
-        elif ja[k]:
-            jambs.append((ra[k] + rb[k]) / 2.0)
         else:
-            jambs.append(outer(ra[k], rb[k]))
+            jambs.append((inner if ja[k] else outer)(ra[k], rb[k]))
     rect = (jambs[0], jambs[1], 0.0, (ra[3] + rb[3]) / 2.0, (ra[4] + rb[4]) / 2.0)
     return rect, (ja[0] or jb[0], ja[1] or jb[1])
 

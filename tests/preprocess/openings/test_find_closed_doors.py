@@ -121,3 +121,19 @@ def test_a_closed_door_seen_between_sparse_scan_columns_is_measured_on_its_revea
     (d,) = doors
     assert d.state == "closed"
     assert abs(d.position[0] - d.width / 2.0 - DOOR[0]) <= 0.01 and abs(d.width - 0.9) <= 0.01
+
+
+def test_of_the_two_sides_faces_the_one_stopping_nearer_the_leaf_gives_the_jamb():
+    rng = np.random.default_rng(18)
+    # seen from both sides of a 0.2 m wall, the leaf 6 cm behind the left face: the left face's scan columns
+    # fall 9 cm apart (the last ones 6 and 3 cm out from the jambs), the right face is dense. No face reaches
+    # into the opening, so the right face's edges are the jambs; their average with the left's was not
+    u, v = [g.ravel() for g in np.meshgrid(np.arange(0.05, 5.0, 0.09), np.arange(STEP / 2, 2.5, STEP))]
+    keep = ~((u > DOOR[0]) & (u < DOOR[1]) & (v < DOOR[3]))
+    left = np.column_stack([u[keep], np.full(keep.sum(), 0.1) + rng.normal(0, 0.002, keep.sum()), v[keep]])
+    windows, doors = _detect([left, _leaf(0.04, rng), face_grid(-1, [DOOR], rng=rng), _leaf(0.0, rng)],
+                             [0, 0, 1, 1])
+    assert windows == ()
+    (d,) = doors
+    start, end = d.position[0] - d.width / 2.0, d.position[0] + d.width / 2.0
+    assert abs(start - DOOR[0]) <= 0.015 and abs(end - DOOR[1]) <= 0.015
