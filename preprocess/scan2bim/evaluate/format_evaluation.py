@@ -63,6 +63,9 @@ def format_evaluation(evaluation):
             _n(o.host_accuracy)))
     lines.append("  (width, height and sill are MAE; host is the host accuracy)")
     for o in (e.doors, e.windows):
+        if o.matched:
+            lines.append("  %s: bias (mean of predicted minus true) width %s, height %s" % (
+                o.kind + "s", _signed(o.width_bias), _signed(o.height_bias)))
         if o.unseen:
             lines.append("  %s: %d matched with an edge no station saw; MAE over the edges seen: width %s, "
                          "height %s, sill %s" % (o.kind + "s", o.unseen, _n(o.width_mae_seen, unit=" m"),

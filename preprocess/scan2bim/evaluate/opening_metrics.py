@@ -4,7 +4,9 @@ Within each pair of matched levels, predicted openings of one kind are paired
 one-to-one with the true ones whose centres lie within ``distance`` in plan
 (:func:`~scan2bim.evaluate.assign_pairs.assign_pairs`, least total distance).
 Precision = pairs / predicted, recall = pairs / true, F1 their harmonic mean;
-width, height and sill MAE are over the pairs, and again over the pairs whose
+width, height and sill MAE are over the pairs (and the width's and height's bias,
+their mean signed error, predicted minus true: a systematic error shows there
+where the MAE mixes it with the scatter), and again over the pairs whose
 predicted size was measured on both of its edges (no ``unseen_edges`` there:
 no station saw an edge the others are bounds). Host accuracy is the share of
 pairs whose predicted host is the best predicted wall of the true host (the
@@ -44,6 +46,8 @@ class OpeningScores:
     sill_mae_seen: float = float("nan")      #: ... with the sill seen
     reach_edges: int = 0               #: unseen edges of matched openings that give how far they may reach
     reach_held: int = 0                #: ... whose true edge lies within that reach
+    width_bias: float = float("nan")   #: mean signed width error over the pairs, predicted minus true
+    height_bias: float = float("nan")  #: ... height error
 
 
 def _positions(openings):
@@ -102,8 +106,8 @@ def score_openings(kind, truth_openings, result_openings, level_pairs, wall_matc
     >>> true = [Opening("N1", "window", "T1", "L0", (1.0, 0.0), 1.2, 1.4, 0.9)]
     >>> found = [Opening("X", "window", "A", "L0", (1.1, 0.0), 1.0, 1.4, 0.9)]
     >>> s = score_openings("window", true, found, [("L0", "L0")], walls)
-    >>> s.f1, round(s.width_mae, 6), s.host_accuracy
-    (1.0, 0.2, 1.0)
+    >>> s.f1, round(s.width_mae, 6), s.host_accuracy, round(s.width_bias, 6)
+    (1.0, 0.2, 1.0, -0.2)
     >>> score_openings("window", true, [], [("L0", "L0")], walls).precision
     0.0
     >>> hidden = [Opening("X", "window", "A", "L0", (1.1, 0.0), 1.0, 1.4, 0.9, unseen_edges=("end",))]
@@ -150,4 +154,6 @@ def score_openings(kind, truth_openings, result_openings, level_pairs, wall_matc
         sill_mae_seen=mean_or_nan([abs(t.sill - r.sill) for t, r in pairs if "sill" not in r.unseen_edges]),
         reach_edges=reach_edges,
         reach_held=reach_held,
+        width_bias=mean_or_nan([r.width - t.width for t, r in pairs]),
+        height_bias=mean_or_nan([r.height - t.height for t, r in pairs]),
     )

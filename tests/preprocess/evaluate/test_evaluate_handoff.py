@@ -108,5 +108,5 @@ def test_a_negative_threshold_is_refused_by_name():
 def test_the_table_names_every_family_of_figures(truth_with_rooms):
     table = format_evaluation(evaluate_handoffs(truth_with_rooms, truth_with_rooms))
     for words in ("completeness", "correctness", "thickness MAE", "fragmentation", "5 cm", "20 cm",
-                  "doors", "windows", "floor MAE", "ceiling MAE", "IoU", "volume MAE"):
+                  "doors", "windows", "bias", "floor MAE", "ceiling MAE", "IoU", "volume MAE"):
         assert words in table

@@ -34,6 +34,17 @@ def test_size_errors_are_averaged_over_the_matched_windows(truth, roundtrip):
     assert e.windows.sill_mae == pytest.approx(0.02 / 2)
 
 
+def test_the_bias_tells_openings_all_too_wide_from_errors_either_way_of_the_same_size(truth, roundtrip):
+    wider = tuple(dataclasses.replace(o, width=o.width + 0.02) for o in truth.windows)
+    either = tuple(dataclasses.replace(o, width=o.width + (0.02 if k % 2 else -0.02), height=o.height - 0.01)
+                   for k, o in enumerate(truth.windows))
+    all_wider = evaluate_handoffs(truth, roundtrip(dataclasses.replace(truth, windows=wider), "wider")).windows
+    mixed = evaluate_handoffs(truth, roundtrip(dataclasses.replace(truth, windows=either), "either")).windows
+    assert all_wider.width_mae == pytest.approx(0.02) and mixed.width_mae == pytest.approx(0.02)
+    assert all_wider.width_bias == pytest.approx(0.02) and mixed.width_bias == pytest.approx(0.0, abs=1e-9)
+    assert mixed.height_bias == pytest.approx(-0.01)
+
+
 def test_an_opening_hosted_by_another_wall_than_the_best_match_of_its_true_host_is_a_host_error(truth, roundtrip):
     # Cut W1 (0..8 m) at x = 3: W1b (5 m) is W1's best match, so the entrance door at x = 2,
     # now in W1a, has the wrong host while window N4 at x = 6, in W1b, has the right one.
