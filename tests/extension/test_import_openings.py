@@ -95,6 +95,21 @@ def test_a_window_with_an_edge_the_scan_did_not_see_says_so_in_the_report(tmp_pa
     assert all("did not see" not in detail for name, detail in rows.items() if name != first)
 
 
+def test_how_far_a_door_s_hidden_jamb_may_reach_is_in_its_report_too(tmp_path):
+    def hide_a_jamb(docs):
+        props = docs["doors.geojson"]["features"][0]["properties"]
+        props["unseen_edges"], props["unseen_reach"], props["confidence"] = ["end"], {"end": 0.76}, 0.667
+
+    sample = modified_sample(tmp_path / "handoff", hide_a_jamb)
+    walls = run("ImportWalls", [folder(sample), yes()])
+    outcome = run("ImportDoors", [folder(sample), yes()], doc=walls.doc)
+    rows = dict((row[2], row[4]) for row in outcome.result.output.tables[0]["rows"] if row[0] == "created")
+    first = sorted(rows)[0]
+    assert "the scan did not see its end edge (it may reach 0.76 m farther at its end): check the size on site" \
+        in rows[first]
+    assert all("did not see" not in detail for name, detail in rows.items() if name != first)
+
+
 def test_how_far_an_unseen_edge_may_reach_is_in_the_report(tmp_path):
     def hide_an_edge(docs):
         props = docs["windows.geojson"]["features"][0]["properties"]
