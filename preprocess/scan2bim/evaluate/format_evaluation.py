@@ -13,7 +13,9 @@ def _pct(value):
 
 
 def _signed(value):
-    return "%+.3f m" % value
+    """``value`` (m) with its sign, to the millimetre: ``+0.000 m``, never ``-0.000 m``, for what rounds to zero."""
+    shown = round(value, 3)
+    return "%+.3f m" % (shown if shown != 0.0 else 0.0)
 
 
 def _row(label, value):

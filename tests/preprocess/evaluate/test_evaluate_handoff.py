@@ -110,3 +110,11 @@ def test_the_table_names_every_family_of_figures(truth_with_rooms):
     for words in ("completeness", "correctness", "thickness MAE", "fragmentation", "5 cm", "20 cm",
                   "doors", "windows", "bias", "floor MAE", "ceiling MAE", "IoU", "volume MAE"):
         assert words in table
+
+
+def test_a_bias_that_rounds_to_zero_reads_plus_zero_not_minus_zero(truth_with_rooms):
+    narrower = tuple(dataclasses.replace(o, width=o.width - 1e-5) for o in truth_with_rooms.windows)
+    table = format_evaluation(evaluate_handoffs(truth_with_rooms,
+                                                dataclasses.replace(truth_with_rooms, windows=narrower)))
+    line = next(row for row in table.splitlines() if row.strip().startswith("windows: bias"))
+    assert "width +0.000 m" in line and "-0.000" not in table
