@@ -345,6 +345,7 @@ def _wall_openings(evidence, crossing, walls, settings):
         swing = door_swing(near, frame, m.u0, m.u1, settings=settings) if state == "open" else None
         if state == "open" and swing is None and m.shadowed:
             m, swing = _leaf_jamb(near, frame, m, settings)
+        m = _nearer_faces(m, kind, swing)
         found.append(_Found(frame, kind, state, m.u0, m.u1, m.v0, m.v1, hole.rays, swing,
                             m.unseen, m.limits))
     for hidden in evidence.hidden_doors:
@@ -362,6 +363,17 @@ def _wall_openings(evidence, crossing, walls, settings):
     unseen = find_hidden_faces(rasters, settings=settings, openings=[(f.u0, f.u1, f.v0, f.v1) for f in found],
                                blocked=blocked)
     return found, unseen
+
+
+def _nearer_faces(m, kind, swing):
+    """``m`` with each jamb both faces measured at the nearer face's edge (:attr:`.Measured.inner`): a window's
+    both, an open door's the one away from its leaf's hinge (near the hinge the leaf's points lie in the face
+    band inside the opening); a door whose leaf was not found keeps the faces' average."""
+    take = dict(m.inner)
+    if kind == DOOR:
+        hinge = None if swing is None else ("u0" if swing.hinge == "start" else "u1")
+        take = {} if hinge is None else {k: v for k, v in take.items() if k != hinge}
+    return replace(m, **take) if take else m
 
 
 def _apart(found):

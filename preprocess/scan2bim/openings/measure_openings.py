@@ -3,7 +3,9 @@
 Each edge of a hole is measured on its reveal (the jambs, the sill, the
 soffit: a plane inside the wall's thickness) or where the face points stop:
 the last points of a face beside (or above, below) the hole, measured on each
-face that was scanned and averaged over the faces. The rectangle
+face that was scanned and averaged over the faces (a jamb both faces measured
+also gives the nearer face's edge, :attr:`Measured.inner`, for the caller to
+take where no open leaf is hinged). The rectangle
 :func:`~.find_holes.find_holes` gives only says where to look. (The wall
 stage takes an exterior wall's thickness from the reveals itself:
 :mod:`scan2bim.walls.pair_faces`.)
@@ -60,6 +62,10 @@ class Measured:
     #: ``(edge, value)`` of the unseen edges: where the wall's faces resume beyond them (the most the opening
     #: can reach there), where known
     limits: tuple = ()
+    #: ``(edge, u)`` of the jambs both faces measured (and no reveal): the nearer the opening of the two, as no
+    #: face reaches into it (the jamb is their average); the caller takes it where no open leaf is hinged,
+    #: whose points near its hinge lie in the face band inside the opening
+    inner: tuple = ()
 
 
 def _edge(values, across, low, high, upper, settings):
@@ -179,20 +185,22 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
             got[key] = reveal[key] if reveal[key] is not None else float(np.mean(values)) if values else coarse[key]
             if reveal[key] is None and not values:
                 unseen.append(key)
-        return got, unseen, faces, [key for key in edges if reveal[key] is not None]
+        nearer = {key: (max(values) if _FACE_BELOW[key] else min(values)) for key, values in edges.items()
+                  if key in ("u0", "u1") and reveal[key] is None and len(values) > 1}
+        return got, unseen, faces, [key for key in edges if reveal[key] is not None], nearer
 
-    got, unseen, faces, revealed = measure(hu0, hu1, hv0, hv1)
+    got, unseen, faces, revealed, nearer = measure(hu0, hu1, hv0, hv1)
     # the hole's coarse rows may reach below the sill or above the head (and its columns beyond the jambs):
     # a face there is the wall under the window, not beside it, so the edges are measured again in the rows
     # and columns of the opening just measured, which cover at least the rays through it (a face beside the
     # window in the hole's columns gives its sill and head no edge of theirs)
     if got["u1"] - got["u0"] > 2 * c and got["v1"] - got["v0"] > 2 * c:
         again = _cover_rays(got, rays, around, settings) if rays is not None and through else got
-        got, unseen, faces, revealed = measure(again["u0"], again["u1"], again["v0"], again["v1"])
+        got, unseen, faces, revealed, nearer = measure(again["u0"], again["u1"], again["v0"], again["v1"])
     elif hole.seed is not None:
         # the hole's rows were mostly wall (it grew along a shadow's edge above or below the opening): its
         # jambs came out at the middle; measured in the rows and columns rays crossed instead
-        got, unseen, faces, revealed = measure(*(float(x) for x in hole.seed))
+        got, unseen, faces, revealed, nearer = measure(*(float(x) for x in hole.seed))
     # a jamb no face or reveal showed near the cells rays crossed may still show its reveal farther out, where
     # the station that saw it had no ray through the opening beside it: looked for up to where the faces resume
     bound = dict(zip(("u0", "u1", "v0", "v1"), hole.bound)) if visible is not None and hole.bound else {}
@@ -222,11 +230,15 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
                           frame.wall_id, key, got[key], edge)
                 got[key] = float(edge)
                 unseen.append(key)
+    nearer = {key: value for key, value in nearer.items() if key not in unseen and key not in revealed}
+    alt = dict(got, **nearer)
     if rays is not None and through:
         got = _cover_rays(got, rays, around, settings)
+        alt = _cover_rays(alt, rays, around, settings)
     limits = tuple((key, float(bound[key])) for key in unseen if key in bound)
     return Measured(got["u0"], got["u1"], max(0.0, got["v0"]), min(frame.height, got["v1"]), faces,
-                    tuple(unseen), shadowed, limits)
+                    tuple(unseen), shadowed, limits, tuple((key, float(alt[key])) for key in ("u0", "u1")
+                                                           if key in nearer))
 
 
 def grow_to_minimum(measured, *, settings, span=(-math.inf, math.inf)):

@@ -9,7 +9,7 @@ from scan2bim.levels.detect_levels import Storey
 from scan2bim.openings.detect_openings import detect_openings
 from scan2bim.openings.settings import OpeningSettings
 
-from tests.preprocess.openings.synthetic_walls import (HALF, HEIGHT, box_points, cast_rays, face_grid, host_wall,
+from tests.preprocess.openings.synthetic_walls import (HALF, HEIGHT, STEP, box_points, cast_rays, face_grid, host_wall,
                                                     rays_through)
 
 STOREY = Storey("Level 0", 0.0, 2.5)
@@ -396,3 +396,16 @@ def test_a_closed_door_in_a_wall_whose_faces_turn_off_its_centre_line_is_found_a
     assert windows == ()
     (d,) = doors
     assert d.state == "closed" and abs(d.width - 0.9) <= 0.03 and abs(d.height - 2.1) <= 0.03
+
+
+def test_a_window_seen_on_both_faces_takes_each_jamb_from_the_face_that_stops_nearer_it():
+    rng = np.random.default_rng(21)
+    hole = (1.2, 2.4, 0.9, 2.1)
+    # one face scanned in columns 9 cm apart, its last ones 7 and 8 cm out from the jambs; the other dense.
+    # No face reaches into the window, so the dense face's edges are its jambs; the faces' average was not
+    u, v = [g.ravel() for g in np.meshgrid(np.arange(0.05, 5.0, 0.09), np.arange(STEP / 2, HEIGHT, STEP))]
+    keep = ~((u > hole[0]) & (u < hole[1]) & (v > hole[2]) & (v < hole[3]))
+    sparse = np.column_stack([u[keep], np.full(keep.sum(), HALF) + rng.normal(0, 0.002, keep.sum()), v[keep]])
+    points, station, sensors = _scan([sparse, face_grid(-1, [hole], rng=rng), rays_through(hole, SENSOR, rng=rng)])
+    (w,), _ = detect_openings(points, [host_wall()], STOREY, station=station, sensors=sensors, settings=SETTINGS)
+    assert abs(w.position[0] - w.width / 2.0 - 1.2) <= 0.01 and abs(w.position[0] + w.width / 2.0 - 2.4) <= 0.01
