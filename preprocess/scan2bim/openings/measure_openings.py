@@ -175,27 +175,30 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
                 past = (min(edges[key]) - reveal[key]) if upper else (reveal[key] - max(edges[key]))
                 if past > settings.reveal_spread:
                     reveal[key] = None
-        got, unseen = {}, []
+        got, unseen, nearer = {}, [], {}
         for key, values in edges.items():
+            # no face reaches into the opening: of the faces' edges, the one nearest it is the tightest
+            nearest = (max(values) if _FACE_BELOW[key] else min(values)) if values else None
+            if key in ("u0", "u1") and reveal[key] is None and len(values) > 1:
+                nearer[key] = nearest
             if values and max(values) - min(values) >= max(settings.shadow_edge, 2.0 * c):
                 # the faces disagree by more than noise and two cells (a sparse scan's face may stop a cell
-                # short): one stopped at a shadow (an open leaf), as no face reaches into the opening; the edge
-                # is the one nearer the opening
-                values = [max(values)] if _FACE_BELOW[key] else [min(values)]
+                # short): one stopped at a shadow (an open leaf); the edge is the one nearer the opening
+                values = [nearest]
             got[key] = reveal[key] if reveal[key] is not None else float(np.mean(values)) if values else coarse[key]
             if reveal[key] is None and not values:
                 unseen.append(key)
-        nearer = {key: (max(values) if _FACE_BELOW[key] else min(values)) for key, values in edges.items()
-                  if key in ("u0", "u1") and reveal[key] is None and len(values) > 1}
         return got, unseen, faces, [key for key in edges if reveal[key] is not None], nearer
 
     got, unseen, faces, revealed, nearer = measure(hu0, hu1, hv0, hv1)
+    # what the rays through the opening cover, which its edges must (taken once: the measures below share it)
+    covered = _ray_box(rays, around, settings) if rays is not None and through else None
     # the hole's coarse rows may reach below the sill or above the head (and its columns beyond the jambs):
     # a face there is the wall under the window, not beside it, so the edges are measured again in the rows
     # and columns of the opening just measured, which cover at least the rays through it (a face beside the
     # window in the hole's columns gives its sill and head no edge of theirs)
     if got["u1"] - got["u0"] > 2 * c and got["v1"] - got["v0"] > 2 * c:
-        again = _cover_rays(got, rays, around, settings) if rays is not None and through else got
+        again = _cover(got, covered)
         got, unseen, faces, revealed, nearer = measure(again["u0"], again["u1"], again["v0"], again["v1"])
     elif hole.seed is not None:
         # the hole's rows were mostly wall (it grew along a shadow's edge above or below the opening): its
@@ -231,10 +234,8 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
                 got[key] = float(edge)
                 unseen.append(key)
     nearer = {key: value for key, value in nearer.items() if key not in unseen and key not in revealed}
-    alt = dict(got, **nearer)
-    if rays is not None and through:
-        got = _cover_rays(got, rays, around, settings)
-        alt = _cover_rays(alt, rays, around, settings)
+    alt = _cover(dict(got, **nearer), covered)
+    got = _cover(got, covered)
     limits = tuple((key, float(bound[key])) for key in unseen if key in bound)
     return Measured(got["u0"], got["u1"], max(0.0, got["v0"]), min(frame.height, got["v1"]), faces,
                     tuple(unseen), shadowed, limits, tuple((key, float(alt[key])) for key in ("u0", "u1")
@@ -321,15 +322,25 @@ def _far_jamb(near, frame, key, got, reach, rays, settings):
     return None
 
 
-def _cover_rays(edges, rays, box, settings):
-    """The edges moved out, where needed, to cover the rays that crossed the hole (they passed through it)
-    inside ``box`` (u0, u1, v0, v1)."""
+def _ray_box(rays, box, settings):
+    """The rectangle ``(u0, u1, v0, v1)`` the rays that crossed the hole inside ``box`` (u0, u1, v0, v1) cover
+    (they passed through it), but ``ray_quantile`` of them each way; ``None`` when fewer than
+    ``min_through_rays`` did."""
     u, v = np.concatenate([rays.u, rays.entry_u]), np.concatenate([rays.v, rays.entry_v])
     inside = (u >= box[0]) & (u <= box[1]) & (v >= box[2]) & (v <= box[3])
     if inside.sum() < settings.min_through_rays:
-        return edges
+        return None
     q = settings.ray_quantile
     u0, u1 = np.quantile(u[inside], [q, 1.0 - q])
     v0, v1 = np.quantile(v[inside], [q, 1.0 - q])
-    return {"u0": min(edges["u0"], float(u0)), "u1": max(edges["u1"], float(u1)),
-            "v0": min(edges["v0"], float(v0)), "v1": max(edges["v1"], float(v1))}
+    return float(u0), float(u1), float(v0), float(v1)
+
+
+def _cover(edges, covered):
+    """The edges moved out, where needed, to cover the rectangle ``covered`` (:func:`_ray_box`; ``None``:
+    as they are)."""
+    if covered is None:
+        return edges
+    u0, u1, v0, v1 = covered
+    return {"u0": min(edges["u0"], u0), "u1": max(edges["u1"], u1),
+            "v0": min(edges["v0"], v0), "v1": max(edges["v1"], v1)}
