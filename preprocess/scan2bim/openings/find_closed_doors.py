@@ -134,11 +134,14 @@ def _one_side(u, v, depth, frame, settings):
                 (fu, fv, rows & (fu <= edges[1] + settings.jamb_search) & (fu >= edges[1]), False),
                 (fv, fu, (fu >= edges[0] + cell) & (fu <= edges[1] - cell) & (fv >= edges[2])
                  & (fv <= edges[2] + settings.jamb_search), False))):
+            seen = True
             if k < 2 and revealed[k] is not None:
                 edges[k] = revealed[k]
             elif keep.sum() >= settings.min_edge_points:
                 edges[k] = _edge(values[keep], across[keep], cell, upper)
-            jambs.append(bool(keep.sum() >= settings.min_edge_points or (k < 2 and revealed[k] is not None)))
+            else:
+                seen = False
+            jambs.append(seen)
         out.append(((edges[0], edges[1], 0.0, edges[2], share), tuple(jambs[:2])))
     return out
 
