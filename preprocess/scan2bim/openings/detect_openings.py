@@ -366,13 +366,20 @@ def _wall_openings(evidence, crossing, walls, settings):
 
 
 def _nearer_faces(m, kind, swing):
-    """``m`` with each jamb both faces measured at the nearer face's edge (:attr:`.Measured.inner`): a window's
-    both, an open door's the one away from its leaf's hinge (near the hinge the leaf's points lie in the face
-    band inside the opening); a door whose leaf was not found keeps the faces' average."""
-    take = dict(m.inner)
-    if kind == DOOR:
-        hinge = None if swing is None else ("u0" if swing.hinge == "start" else "u1")
-        take = {} if hinge is None else {k: v for k, v in take.items() if k != hinge}
+    """``m`` with each jamb both faces measured (:attr:`.Measured.sides`) at one face's edge instead of their
+    average: no face reaches into the opening, so for a window's jambs, and an open door's away from its
+    leaf's hinge, the nearer the opening; at the hinge, the face on the side the leaf does not open to (on
+    the leaf's side the face band takes in the leaf's points near the hinge, or the face stops at the leaf's
+    shadow). A door whose leaf was not found keeps the faces' average."""
+    if kind == DOOR and swing is None:
+        return m
+    hinge = None if swing is None else ("u0" if swing.hinge == "start" else "u1")
+    take = {}
+    for key, left, right in m.sides:
+        if key == hinge:
+            take[key] = right if swing.side == "left" else left
+        else:
+            take[key] = max(left, right) if key == "u0" else min(left, right)
     return replace(m, **take) if take else m
 
 

@@ -4,8 +4,9 @@ Each edge of a hole is measured on its reveal (the jambs, the sill, the
 soffit: a plane inside the wall's thickness) or where the face points stop:
 the last points of a face beside (or above, below) the hole, measured on each
 face that was scanned and averaged over the faces (a jamb both faces measured
-also gives the nearer face's edge, :attr:`Measured.inner`, for the caller to
-take where no open leaf is hinged). The rectangle
+also gives each face's edge, :attr:`Measured.sides`, for the caller to
+choose from: the nearer the opening, or beside an open leaf's hinge the face
+the leaf does not stand in front of). The rectangle
 :func:`~.find_holes.find_holes` gives only says where to look. (The wall
 stage takes an exterior wall's thickness from the reveals itself:
 :mod:`scan2bim.walls.pair_faces`.)
@@ -62,10 +63,11 @@ class Measured:
     #: ``(edge, value)`` of the unseen edges: where the wall's faces resume beyond them (the most the opening
     #: can reach there), where known
     limits: tuple = ()
-    #: ``(edge, u)`` of the jambs both faces measured (and no reveal): the nearer the opening of the two, as no
-    #: face reaches into it (the jamb is their average); the caller takes it where no open leaf is hinged,
-    #: whose points near its hinge lie in the face band inside the opening
-    inner: tuple = ()
+    #: ``(edge, left, right)`` of the jambs both faces measured (and no reveal): each face's edge, the left
+    #: face's (``n > 0``) first (the jamb is their average); the caller may know better which to take: as no
+    #: face reaches into the opening, the nearer it, except beside an open leaf's hinge, where the face the
+    #: leaf stands in front of may take in the leaf's points or stop at its shadow
+    sides: tuple = ()
 
 
 def _edge(values, across, low, high, upper, settings):
@@ -150,6 +152,7 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
             return (v >= v0 + c) & (v <= v1 - c), (u >= u0 + c) & (u <= u1 - c)
 
         edges = {"u0": [], "u1": [], "v0": [], "v1": []}
+        jambs = {"u0": [], "u1": []}        # per face, left then right: each jamb's edge or None
         faces = 0
         for u, v in on_faces:
             rows, cols = band(u, v)
@@ -162,6 +165,8 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
             for key, value in found.items():
                 if value is not None:
                     edges[key].append(value)
+                if key in jambs:
+                    jambs[key].append(value)
         u, v = in_wall
         rows, cols = band(u, v)
         reveal = {"u0": plane_median(u[rows & (u >= hu0 - s) & (u <= uc)], settings),
@@ -175,12 +180,12 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
                 past = (min(edges[key]) - reveal[key]) if upper else (reveal[key] - max(edges[key]))
                 if past > settings.reveal_spread:
                     reveal[key] = None
-        got, unseen, nearer = {}, [], {}
+        got, unseen, sides = {}, [], {}
         for key, values in edges.items():
             # no face reaches into the opening: of the faces' edges, the one nearest it is the tightest
             nearest = (max(values) if _FACE_BELOW[key] else min(values)) if values else None
-            if key in ("u0", "u1") and reveal[key] is None and len(values) > 1:
-                nearer[key] = nearest
+            if key in jambs and reveal[key] is None and len(values) > 1:
+                sides[key] = tuple(jambs[key])
             if values and max(values) - min(values) >= max(settings.shadow_edge, 2.0 * c):
                 # the faces disagree by more than noise and two cells (a sparse scan's face may stop a cell
                 # short): one stopped at a shadow (an open leaf); the edge is the one nearer the opening
@@ -188,9 +193,9 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
             got[key] = reveal[key] if reveal[key] is not None else float(np.mean(values)) if values else coarse[key]
             if reveal[key] is None and not values:
                 unseen.append(key)
-        return got, unseen, faces, [key for key in edges if reveal[key] is not None], nearer
+        return got, unseen, faces, [key for key in edges if reveal[key] is not None], sides
 
-    got, unseen, faces, revealed, nearer = measure(hu0, hu1, hv0, hv1)
+    got, unseen, faces, revealed, sides = measure(hu0, hu1, hv0, hv1)
     # what the rays through the opening cover, which its edges must (taken once: the measures below share it)
     covered = _ray_box(rays, around, settings) if rays is not None and through else None
     # the hole's coarse rows may reach below the sill or above the head (and its columns beyond the jambs):
@@ -199,11 +204,11 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
     # window in the hole's columns gives its sill and head no edge of theirs)
     if got["u1"] - got["u0"] > 2 * c and got["v1"] - got["v0"] > 2 * c:
         again = _cover(got, covered)
-        got, unseen, faces, revealed, nearer = measure(again["u0"], again["u1"], again["v0"], again["v1"])
+        got, unseen, faces, revealed, sides = measure(again["u0"], again["u1"], again["v0"], again["v1"])
     elif hole.seed is not None:
         # the hole's rows were mostly wall (it grew along a shadow's edge above or below the opening): its
         # jambs came out at the middle; measured in the rows and columns rays crossed instead
-        got, unseen, faces, revealed, nearer = measure(*(float(x) for x in hole.seed))
+        got, unseen, faces, revealed, sides = measure(*(float(x) for x in hole.seed))
     # a jamb no face or reveal showed near the cells rays crossed may still show its reveal farther out, where
     # the station that saw it had no ray through the opening beside it: looked for up to where the faces resume
     bound = dict(zip(("u0", "u1", "v0", "v1"), hole.bound)) if visible is not None and hole.bound else {}
@@ -233,13 +238,12 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
                           frame.wall_id, key, got[key], edge)
                 got[key] = float(edge)
                 unseen.append(key)
-    nearer = {key: value for key, value in nearer.items() if key not in unseen and key not in revealed}
-    alt = _cover(dict(got, **nearer), covered)
+    sides = tuple((key,) + tuple(float(_cover(dict(got, **{key: edge}), covered)[key]) for edge in pair)
+                  for key, pair in sides.items() if key not in unseen and key not in revealed)
     got = _cover(got, covered)
     limits = tuple((key, float(bound[key])) for key in unseen if key in bound)
     return Measured(got["u0"], got["u1"], max(0.0, got["v0"]), min(frame.height, got["v1"]), faces,
-                    tuple(unseen), shadowed, limits, tuple((key, float(alt[key])) for key in ("u0", "u1")
-                                                           if key in nearer))
+                    tuple(unseen), shadowed, limits, sides)
 
 
 def grow_to_minimum(measured, *, settings, span=(-math.inf, math.inf)):

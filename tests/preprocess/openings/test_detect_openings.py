@@ -409,3 +409,27 @@ def test_a_window_seen_on_both_faces_takes_each_jamb_from_the_face_that_stops_ne
     points, station, sensors = _scan([sparse, face_grid(-1, [hole], rng=rng), rays_through(hole, SENSOR, rng=rng)])
     (w,), _ = detect_openings(points, [host_wall()], STOREY, station=station, sensors=sensors, settings=SETTINGS)
     assert abs(w.position[0] - w.width / 2.0 - 1.2) <= 0.01 and abs(w.position[0] + w.width / 2.0 - 2.4) <= 0.01
+
+
+def test_an_open_door_s_hinge_jamb_is_taken_from_the_face_its_leaf_does_not_stand_in_front_of():
+    # a doorway at 2.0-2.9 m, its leaf open square to the wall on the left side, hinged at the start jamb: 4 cm
+    # thick, it stands inside the opening there and hides the hinge's lining; one station in each room. On
+    # the leaf's side the face near the hinge lies in the leaf's shadow and the leaf's edge in the face band,
+    # 4 cm inside the jamb: the faces' average put the jamb 2 cm in. The other face stops at the jamb.
+    door, leaf_at = (2.0, 2.9, 2.1), 2.04
+    faces = [(1, side * HALF, span, (0.0, HEIGHT)) for side in (1, -1) for span in ((0.0, door[0]), (door[1], 5.0))]
+    faces += [(1, side * HALF, door[:2], (door[2], HEIGHT)) for side in (1, -1)]
+    rects = faces + [(0, door[1], (-HALF, HALF), (0.0, door[2])), (2, door[2], door[:2], (-HALF, HALF)),
+                     (0, leaf_at, (HALF, HALF + 0.85), (0.0, 2.05)),                       # the leaf
+                     (2, 0.0, (-1.0, 6.0), (-4.0, 4.0)), (2, HEIGHT, (-1.0, 6.0), (-4.0, 4.0)),   # floor, ceiling
+                     (1, 4.0, (-1.0, 6.0), (0.0, HEIGHT)), (1, -4.0, (-1.0, 6.0), (0.0, HEIGHT))]  # the rooms' far walls
+    sensors = np.array([[3.5, 2.0, 1.5], [1.4, -2.0, 1.5]])
+    scans = [cast_rays(s, rects, step_deg=0.3, azimuths=(-180, 180), elevations=(-70, 70)) for s in sensors]
+    points = np.vstack(scans)
+    station = np.repeat(np.arange(2, dtype=np.int32), [len(s) for s in scans])
+    windows, doors = detect_openings(points, [host_wall()], STOREY, station=station, sensors=sensors,
+                                     settings=SETTINGS)
+    (d,) = doors
+    assert d.swing is not None and (d.swing.hinge, d.swing.side) == ("start", "left")
+    assert abs(d.position[0] - d.width / 2.0 - door[0]) <= 0.01
+    assert abs(d.position[0] + d.width / 2.0 - door[1]) <= 0.01
