@@ -366,20 +366,22 @@ def _wall_openings(evidence, crossing, walls, settings):
 
 
 def _nearer_faces(m, kind, swing):
-    """``m`` with each jamb both faces measured (:attr:`.Measured.sides`) at one face's edge instead of their
-    average: no face reaches into the opening, so for a window's jambs, and an open door's away from its
-    leaf's hinge, the nearer the opening; at the hinge, the face on the side the leaf does not open to (on
-    the leaf's side the face band takes in the leaf's points near the hinge, or the face stops at the leaf's
-    shadow). A door whose leaf was not found keeps the faces' average."""
+    """``m`` with each jamb both faces measured (:attr:`.Measured.sides`) taken from the two faces' stretches
+    instead of their average: no face reaches into the opening, so for a window's jambs, and an open door's
+    away from its leaf's hinge, the middle of where the two stretches meet, or the edge nearer the opening
+    where they do not; at the hinge, the middle of the stretch of the face on the side the leaf does not open
+    to (on the leaf's side the face band takes in the leaf's points near the hinge, or the face stops at the
+    leaf's shadow). A door whose leaf was not found keeps the faces' average."""
     if kind == DOOR and swing is None:
         return m
     hinge = None if swing is None else ("u0" if swing.hinge == "start" else "u1")
     take = {}
     for key, left, right in m.sides:
         if key == hinge:
-            take[key] = right if swing.side == "left" else left
-        else:
-            take[key] = max(left, right) if key == "u0" else min(left, right)
+            take[key] = sum(right if swing.side == "left" else left) / 2.0
+            continue
+        lo, hi = max(left[0], right[0]), min(left[1], right[1])
+        take[key] = (lo + hi) / 2.0 if lo <= hi else lo if key == "u0" else hi
     return replace(m, **take) if take else m
 
 

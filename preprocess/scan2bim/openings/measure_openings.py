@@ -63,27 +63,60 @@ class Measured:
     #: ``(edge, value)`` of the unseen edges: where the wall's faces resume beyond them (the most the opening
     #: can reach there), where known
     limits: tuple = ()
-    #: ``(edge, left, right)`` of the jambs both faces measured (and no reveal): each face's edge, the left
-    #: face's (``n > 0``) first (the jamb is their average); the caller may know better which to take: as no
-    #: face reaches into the opening, the nearer it, except beside an open leaf's hinge, where the face the
-    #: leaf stands in front of may take in the leaf's points or stop at its shadow
+    #: ``(edge, left, right)`` of the jambs both faces measured (and no reveal): each face's ``(lo, hi)``, the
+    #: stretch its points put the jamb in (from its last column to where the next would have fallen), the left
+    #: face's (``n > 0``) first (the jamb is the average of their middles); the caller may know better which
+    #: to take: as no face reaches into the opening, where the two stretches meet, except beside an open
+    #: leaf's hinge, where the face the leaf stands in front of may take in the leaf's points or stop at its
+    #: shadow
     sides: tuple = ()
 
 
 def _edge(values, across, low, high, upper, settings):
-    """The edge where points with ``values`` in [low, high] stop, row by row of ``across``.
+    """Where points with ``values`` in [low, high] stop, row by row of ``across``: ``(lo, hi)``, the stretch
+    the true edge lies in, or ``None``.
 
     Each row (``cell`` high, or wide) gives its last point before the hole (its
-    highest value when ``upper``, else its lowest); the edge is a quantile of the
-    rows' values that leaves out rows where furniture hid the face near the
-    edge (their last points lie farther from the hole).
+    highest value when ``upper``, else its lowest); the last points are a quantile
+    of the rows' values that leaves out rows where furniture hid the face near the
+    edge (their last points lie farther from the hole). From afar a face shows its
+    points in columns: the edge lies between the last one and where the next would
+    have fallen (:func:`_column_gap`); a dense face's stretch is a point.
     """
     keep = (values >= low) & (values <= high)
     if keep.sum() < settings.min_edge_points:
         return None
     per_row = row_ends(values[keep], across[keep], settings.cell, upper)
     q = settings.edge_row_quantile
-    return float(np.quantile(per_row, q if upper else 1.0 - q))
+    last = float(np.quantile(per_row, q if upper else 1.0 - q))
+    gap = _column_gap(values[keep], last, upper, settings)
+    return (last, last + gap) if upper else (last - gap, last)
+
+
+def _column_gap(values, last, upper, settings):
+    """The spacing of the columns of ``values`` (points on a face) at their last column, at ``last``: from it
+    to the next one back into the face (the hole lies above ``last`` when ``upper``), or 0 where the points
+    run on without a gap (a dense scan), or the next column lies farther than ``column_gap_max`` (a gap in the
+    face, not its sampling). A column is at least ``min_edge_points`` points within ``column_spread``.
+
+    >>> from scan2bim.openings.settings import OpeningSettings
+    >>> columns = np.repeat([1.0, 0.95, 0.9, 0.85], 20)
+    >>> round(_column_gap(columns, 1.0, True, OpeningSettings()), 3)
+    0.05
+    >>> round(_column_gap(np.linspace(0.7, 1.0, 300), 1.0, True, OpeningSettings()), 3)
+    0.0
+    """
+    spread, least = settings.column_spread, settings.min_edge_points
+    back = np.sort((last - values) if upper else (values - last))
+    back = back[(back >= -spread) & (back <= settings.column_gap_max + spread)]
+    if len(back) < 2 * least:
+        return 0.0
+    cuts = np.flatnonzero(np.diff(back) > spread) + 1
+    columns = [c for c in np.split(back, cuts) if len(c) >= least]
+    if len(columns) < 2 or len(cuts) == 0:
+        return 0.0
+    gap = float(np.median(columns[1]) - np.median(columns[0]))
+    return gap if 2.0 * spread <= gap <= settings.column_gap_max else 0.0
 
 
 def plane_median(values, settings):
@@ -151,8 +184,9 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
         def band(u, v):
             return (v >= v0 + c) & (v <= v1 - c), (u >= u0 + c) & (u <= u1 - c)
 
-        edges = {"u0": [], "u1": [], "v0": [], "v1": []}
-        jambs = {"u0": [], "u1": []}        # per face, left then right: each jamb's edge or None
+        edges = {"u0": [], "u1": [], "v0": [], "v1": []}        # each face's last points
+        spans = {"u0": [], "u1": [], "v0": [], "v1": []}        # and the stretch the edge lies in
+        jambs = {"u0": [], "u1": []}        # per face, left then right: each jamb's stretch or None
         faces = 0
         for u, v in on_faces:
             rows, cols = band(u, v)
@@ -164,7 +198,8 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
                 faces += 1
             for key, value in found.items():
                 if value is not None:
-                    edges[key].append(value)
+                    edges[key].append(value[0] if _FACE_BELOW[key] else value[1])
+                    spans[key].append(value)
                 if key in jambs:
                     jambs[key].append(value)
         u, v = in_wall
@@ -182,15 +217,16 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
                     reveal[key] = None
         got, unseen, sides = {}, [], {}
         for key, values in edges.items():
-            # no face reaches into the opening: of the faces' edges, the one nearest it is the tightest
-            nearest = (max(values) if _FACE_BELOW[key] else min(values)) if values else None
             if key in jambs and reveal[key] is None and len(values) > 1:
                 sides[key] = tuple(jambs[key])
+            middles = [sum(span) / 2.0 for span in spans[key]]
             if values and max(values) - min(values) >= max(settings.shadow_edge, 2.0 * c):
                 # the faces disagree by more than noise and two cells (a sparse scan's face may stop a cell
-                # short): one stopped at a shadow (an open leaf); the edge is the one nearer the opening
-                values = [nearest]
-            got[key] = reveal[key] if reveal[key] is not None else float(np.mean(values)) if values else coarse[key]
+                # short): one stopped at a shadow (an open leaf); no face reaches into the opening, so the edge
+                # is the one nearer it
+                pick = (np.argmax if _FACE_BELOW[key] else np.argmin)(values)
+                middles = [middles[int(pick)]]
+            got[key] = reveal[key] if reveal[key] is not None else float(np.mean(middles)) if middles else coarse[key]
             if reveal[key] is None and not values:
                 unseen.append(key)
         return got, unseen, faces, [key for key in edges if reveal[key] is not None], sides
@@ -238,7 +274,9 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
                           frame.wall_id, key, got[key], edge)
                 got[key] = float(edge)
                 unseen.append(key)
-    sides = tuple((key,) + tuple(float(_cover(dict(got, **{key: edge}), covered)[key]) for edge in pair)
+    # each face's stretch, covering the rays (so does any edge taken within it)
+    sides = tuple((key,) + tuple(tuple(float(_cover(dict(got, **{key: end}), covered)[key]) for end in span)
+                                 for span in pair)
                   for key, pair in sides.items() if key not in unseen and key not in revealed)
     got = _cover(got, covered)
     limits = tuple((key, float(bound[key])) for key in unseen if key in bound)

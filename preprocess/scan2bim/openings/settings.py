@@ -154,6 +154,13 @@ class OpeningSettings:
                                   "cells rays crossed, with this share of the cells between in a shadow without "
                                   "rays, is unseen: furniture ended the face.", low=0.05, high=1.0)
     min_edge_points: int = setting(8, "Fewest face points that measure an edge on one face.", low=1, high=1000)
+    column_spread: float = setting(0.004, "A face scanned from afar shows its points in columns (rows, for a sill "
+                                   "or head): points this close (m) along the wall belong to one. An edge's "
+                                   "last column stands up to a column's spacing outside the true edge, so the "
+                                   "edge is taken half the spacing in.", low=0.0005, high=0.05)
+    column_gap_max: float = setting(0.08, "Columns farther apart than this (m) beside an edge are a gap in the "
+                                    "face (a shadow, a casing's end), not its sampling: the edge stays at its "
+                                    "last column (0 turns the half-spacing off).", low=0.0, high=0.5)
     reveal_spread: float = setting(0.02, "A reveal's points lie on one plane across the wall: their position "
                                    "along the wall (or height) varies at most this (m, inter-quartile range).",
                                    low=0.001, high=0.2)

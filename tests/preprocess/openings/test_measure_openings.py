@@ -193,3 +193,20 @@ def test_a_hole_running_past_a_jamb_beside_a_shadow_is_measured_again_over_the_r
                         settings=OpeningSettings())
     assert abs(m.u0 - 1.0) <= 0.01 and abs(m.u1 - 2.0) <= 0.01
     assert abs(m.v0 - 0.3) <= 0.01 and abs(m.v1 - 1.3) <= 0.01 and m.unseen == ()
+
+
+def test_a_face_scanned_in_columns_5_cm_apart_puts_each_jamb_half_a_column_in_from_its_last_column():
+    # one face of the wall, scanned from afar: columns 5 cm apart, 1 cm high rows, at five offsets to the
+    # window's jambs (1.0 and 2.0 m). Its last column beside a jamb stands 0-5 cm outside it; half a column in,
+    # the jamb is at most 2.5 cm off and 1.25 cm on average, where the last columns were 2.5 cm on average
+    rng = np.random.default_rng(8)
+    window, errors = (1.0, 2.0, 1.0, 2.0), []
+    for phase in (0.003, 0.013, 0.023, 0.033, 0.043):
+        u, v = [g.ravel() for g in np.meshgrid(np.arange(phase, 5.0, 0.05), np.arange(0.005, 2.5, 0.01))]
+        keep = ~((u > window[0]) & (u < window[1]) & (v > window[2]) & (v < window[3]))
+        u, v = u[keep] + rng.normal(0.0, 0.001, keep.sum()), v[keep]
+        hole = Hole(THROUGH, *window, 80, 0.4, seed=window, visible=window)
+        m = measure_opening(_points(u, np.full(u.size, 0.1), v), FRAME, hole, settings=OpeningSettings())
+        errors += [m.u0 - window[0], m.u1 - window[1]]
+    errors = np.abs(errors)
+    assert errors.max() <= 0.026 and errors.mean() <= 0.015
