@@ -42,7 +42,7 @@ from .find_hidden_faces import find_hidden_faces
 from .find_holes import THROUGH, face_points, face_rasters, find_holes, on_either_face
 from .fit_faces import fit_faces
 from .in_threads import largest_first
-from .measure_openings import Measured, grow_to_minimum, measure_opening
+from .measure_openings import Measured, grow_to_minimum, measure_opening, meet
 from .project_to_wall import PlanIndex, WallPoints, project_cells, wall_frame
 from .trace_rays import (CHUNK, estimate_sensors, fit_heights, ray_sample, sample_stride, sort_stations,
                          trace_rays, with_heights)
@@ -380,8 +380,7 @@ def _nearer_faces(m, kind, swing):
         if key == hinge:
             take[key] = sum(right if swing.side == "left" else left) / 2.0
             continue
-        lo, hi = max(left[0], right[0]), min(left[1], right[1])
-        take[key] = (lo + hi) / 2.0 if lo <= hi else lo if key == "u0" else hi
+        take[key] = meet(left, right, start=key == "u0")
     return replace(m, **take) if take else m
 
 

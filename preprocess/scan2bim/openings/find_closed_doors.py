@@ -30,11 +30,12 @@ between the face and the leaf: points on one plane across the thickness,
 shallower than the leaf, ``min_reveal_points`` of them); else, as its head,
 where the face (or casing) resumes beside and above the leaf, within
 ``jamb_search`` of the leaf's last points (a jamb seen at a slant hides the
-leaf's edge), else where the leaf's points stop (medians over rows or
-columns); when both sides saw it, a jamb where a side saw the face resume
-is taken over a leaf's last points, two faces' edges give the innermost (no
-face reaches into the opening), two leaves' edges the outermost, and the head
-is their average.
+leaf's edge; a face scanned in columns puts a jamb half way between its last
+one and where the next would have fallen), else where the leaf's points stop
+(medians over rows or columns); when both sides saw it, a jamb where a side
+saw the face resume is taken over a leaf's last points, two faces' edges give
+where their stretches meet (no face reaches into the opening), two leaves'
+edges the outermost, and the head is their average.
 
 >>> import numpy as np
 >>> from scan2bim.handoff.model import Wall
@@ -46,7 +47,7 @@ is their average.
 >>> near = WallPoints(u, np.where(leaf, 0.03, 0.06), v, np.arange(u.size))
 >>> found = find_closed_doors(near, np.ones(u.size), frame, settings=OpeningSettings())
 >>> [(round(h.u0, 2), round(h.u1, 2), round(h.v0, 2), round(h.v1, 2)) for h in found]
-[(1.49, 2.4, 0.0, 2.1)]
+[(1.5, 2.4, 0.0, 2.1)]
 >>> find_closed_doors(near, -np.ones(u.size), frame, settings=OpeningSettings())
 ()
 """
@@ -56,7 +57,7 @@ import numpy as np
 from scipy import ndimage
 
 from .find_holes import RECESS, Hole, cell_counts
-from .measure_openings import plane_median
+from .measure_openings import column_gap, meet, plane_median
 from .row_ends import row_ends
 
 
@@ -84,8 +85,11 @@ def _bounded(face, recess, sl, settings):
 
 
 def _one_side(u, v, depth, frame, settings):
-    """Closed doors seen on one side (``depth`` behind its face): ``((u0, u1, v0, v1, share), (seen0, seen1))``
-    each, ``seen`` telling whether that jamb is where the face resumes (else the leaf's last points)."""
+    """Closed doors seen on one side (``depth`` behind its face): ``((u0, u1, v0, v1, share), (seen0, seen1),
+    (stretch0, stretch1))`` each, ``seen`` telling whether that jamb is where the face resumes or its reveal
+    (else the leaf's last points), ``stretch`` the ``(lo, hi)`` its points put it in (a face scanned in
+    columns: from its last one to where the next would have fallen, :func:`.measure_openings.column_gap`;
+    the jamb is its middle)."""
     cell = settings.cell
     shape = (max(1, int(math.ceil(frame.length / cell))), max(1, int(math.ceil(frame.height / cell))))
     on_face = (depth >= -settings.face_outside) & (depth < settings.min_recess)
@@ -129,6 +133,7 @@ def _one_side(u, v, depth, frame, settings):
         fu, fv = u[on_face], v[on_face]
         rows = (fv >= sl[1].start * cell + cell) & (fv <= edges[2] - cell)
         jambs = []                  # whether each jamb is where the face resumes (else the leaf's last points)
+        stretches = [(edges[0], edges[0]), (edges[1], edges[1])]
         for k, (values, across, keep, upper) in enumerate((
                 (fu, fv, rows & (fu >= edges[0] - settings.jamb_search) & (fu <= edges[0]), True),
                 (fu, fv, rows & (fu <= edges[1] + settings.jamb_search) & (fu >= edges[1]), False),
@@ -137,33 +142,44 @@ def _one_side(u, v, depth, frame, settings):
             seen = True
             if k < 2 and revealed[k] is not None:
                 edges[k] = revealed[k]
+                stretches[k] = (edges[k], edges[k])
             elif keep.sum() >= settings.min_edge_points:
                 edges[k] = _edge(values[keep], across[keep], cell, upper)
+                if k < 2:
+                    gap = column_gap(values[keep], edges[k], upper, settings=settings)
+                    stretches[k] = (edges[k], edges[k] + gap) if upper else (edges[k] - gap, edges[k])
+                    edges[k] = sum(stretches[k]) / 2.0
             else:
                 seen = False
             jambs.append(seen)
-        out.append(((edges[0], edges[1], 0.0, edges[2], share), tuple(jambs[:2])))
+        out.append(((edges[0], edges[1], 0.0, edges[2], share), tuple(jambs[:2]), tuple(stretches)))
     return out
 
 
 def _merge_sides(a, b):
-    """One closed door from what the two sides saw of it, ``(rectangle, (jamb seen at u0, at u1))`` each.
+    """One closed door from what the two sides saw of it, ``(rectangle, (jamb seen at u0, at u1), (stretch at
+    u0, at u1))`` each (:func:`_one_side`).
 
     A jamb where a side saw the face resume beats the leaf's last points (a jamb seen at a slant hides
-    the leaf's edge). Of two faces' edges the innermost is taken: no face reaches into the opening, and a
-    face's last points stand out from the jamb by up to its scan's spacing. Of two leaves' edges the
-    outermost is taken (the hidden part of a leaf is never seen, the rest always is). The head and share
-    are averaged.
+    the leaf's edge). Of two faces' edges, where their stretches meet (:func:`.measure_openings.meet`): no
+    face reaches into the opening, and a face's last points stand out from the jamb by up to its scan's
+    spacing. Of two leaves' edges the outermost is taken (the hidden part of a leaf is never seen, the rest
+    always is). The head and share are averaged.
     """
-    (ra, ja), (rb, jb) = a, b
-    jambs = []
-    for k, outer, inner in ((0, min, max), (1, max, min)):
+    (ra, ja, sa), (rb, jb, sb) = a, b
+    jambs, stretches = [], []
+    for k, outer in ((0, min), (1, max)):
         if ja[k] != jb[k]:
             jambs.append(ra[k] if ja[k] else rb[k])
+            stretches.append(sa[k] if ja[k] else sb[k])
+        elif ja[k]:
+            jambs.append(meet(sa[k], sb[k], start=k == 0))
+            stretches.append((jambs[-1], jambs[-1]))
         else:
-            jambs.append((inner if ja[k] else outer)(ra[k], rb[k]))
+            jambs.append(outer(ra[k], rb[k]))
+            stretches.append((jambs[-1], jambs[-1]))
     rect = (jambs[0], jambs[1], 0.0, (ra[3] + rb[3]) / 2.0, (ra[4] + rb[4]) / 2.0)
-    return rect, (ja[0] or jb[0], ja[1] or jb[1])
+    return rect, (ja[0] or jb[0], ja[1] or jb[1]), tuple(stretches)
 
 
 def find_closed_doors(near, side, frame, *, settings):
@@ -194,4 +210,4 @@ def find_closed_doors(near, side, frame, *, settings):
             merged[-1] = _merge_sides(merged[-1], f)
         else:
             merged.append(f)
-    return tuple(Hole(RECESS, u0, u1, v0, v1, 0, share) for (u0, u1, v0, v1, share), _ in merged)
+    return tuple(Hole(RECESS, u0, u1, v0, v1, 0, share) for (u0, u1, v0, v1, share), _, _ in merged)

@@ -81,7 +81,7 @@ def _edge(values, across, low, high, upper, settings):
     of the rows' values that leaves out rows where furniture hid the face near the
     edge (their last points lie farther from the hole). From afar a face shows its
     points in columns: the edge lies between the last one and where the next would
-    have fallen (:func:`_column_gap`); a dense face's stretch is a point.
+    have fallen (:func:`column_gap`); a dense face's stretch is a point.
     """
     keep = (values >= low) & (values <= high)
     if keep.sum() < settings.min_edge_points:
@@ -89,11 +89,11 @@ def _edge(values, across, low, high, upper, settings):
     per_row = row_ends(values[keep], across[keep], settings.cell, upper)
     q = settings.edge_row_quantile
     last = float(np.quantile(per_row, q if upper else 1.0 - q))
-    gap = _column_gap(values[keep], last, upper, settings)
+    gap = column_gap(values[keep], last, upper, settings=settings)
     return (last, last + gap) if upper else (last - gap, last)
 
 
-def _column_gap(values, last, upper, settings):
+def column_gap(values, last, upper, *, settings):
     """The spacing of the columns of ``values`` (points on a face) at their last column, at ``last``: from it
     to the next one back into the face (the hole lies above ``last`` when ``upper``), or 0 where the points
     run on without a gap (a dense scan), or the next column lies farther than ``column_gap_max`` (a gap in the
@@ -101,9 +101,9 @@ def _column_gap(values, last, upper, settings):
 
     >>> from scan2bim.openings.settings import OpeningSettings
     >>> columns = np.repeat([1.0, 0.95, 0.9, 0.85], 20)
-    >>> round(_column_gap(columns, 1.0, True, OpeningSettings()), 3)
+    >>> round(column_gap(columns, 1.0, True, settings=OpeningSettings()), 3)
     0.05
-    >>> round(_column_gap(np.linspace(0.7, 1.0, 300), 1.0, True, OpeningSettings()), 3)
+    >>> round(column_gap(np.linspace(0.7, 1.0, 300), 1.0, True, settings=OpeningSettings()), 3)
     0.0
     """
     spread, least = settings.column_spread, settings.min_edge_points
@@ -117,6 +117,19 @@ def _column_gap(values, last, upper, settings):
         return 0.0
     gap = float(np.median(columns[1]) - np.median(columns[0]))
     return gap if 2.0 * spread <= gap <= settings.column_gap_max else 0.0
+
+
+def meet(a, b, *, start):
+    """Where two faces put a jamb, each as ``(lo, hi)``, the stretch its points put it in (:func:`_edge`): the
+    middle of where the stretches meet, or, where they do not, the edge nearer the opening (no face reaches
+    into it), ``start`` telling whether the opening lies above the edges (a start jamb's face stops at ``lo``,
+    an end jamb's at ``hi``).
+
+    >>> meet((1.00, 1.05), (1.02, 1.02), start=True), meet((1.00, 1.01), (1.03, 1.03), start=True)
+    (1.02, 1.03)
+    """
+    lo, hi = max(a[0], b[0]), min(a[1], b[1])
+    return (lo + hi) / 2.0 if lo <= hi else lo if start else hi
 
 
 def plane_median(values, settings):

@@ -137,3 +137,20 @@ def test_of_the_two_sides_faces_the_one_stopping_nearer_the_leaf_gives_the_jamb(
     (d,) = doors
     start, end = d.position[0] - d.width / 2.0, d.position[0] + d.width / 2.0
     assert abs(start - DOOR[0]) <= 0.015 and abs(end - DOOR[1]) <= 0.015
+
+
+def test_a_closed_door_whose_face_was_scanned_in_columns_4_cm_apart_has_its_jambs_half_a_column_in():
+    # one side seen from afar: columns 4 cm apart at four offsets to the jambs, no reveal seen. The last
+    # columns stand 0-4 cm out from the jambs (2 cm on average); half a column in, at most 2 cm and 1 cm on
+    # average
+    rng = np.random.default_rng(19)
+    errors = []
+    for phase in (0.005, 0.015, 0.025, 0.035):
+        u, v = [g.ravel() for g in np.meshgrid(np.arange(phase, 5.0, 0.04), np.arange(STEP / 2, 2.5, STEP))]
+        keep = ~((u > DOOR[0]) & (u < DOOR[1]) & (v < DOOR[3]))
+        face = np.column_stack([u[keep] + rng.normal(0, 0.001, keep.sum()),
+                                np.full(keep.sum(), 0.1) + rng.normal(0, 0.002, keep.sum()), v[keep]])
+        _, (d,) = _detect([face, _leaf(0.04, rng)], [0, 0])
+        errors += [d.position[0] - d.width / 2.0 - DOOR[0], d.position[0] + d.width / 2.0 - DOOR[1]]
+    errors = np.abs(errors)
+    assert errors.max() <= 0.021 and errors.mean() <= 0.012
