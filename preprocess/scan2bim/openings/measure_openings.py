@@ -3,10 +3,13 @@
 Each edge of a hole is measured on its reveal (the jambs, the sill, the
 soffit: a plane inside the wall's thickness) or where the face points stop:
 the last points of a face beside (or above, below) the hole, measured on each
-face that was scanned and averaged over the faces (a jamb both faces measured
-also gives each face's edge, :attr:`Measured.sides`, for the caller to
-choose from: the nearer the opening, or beside an open leaf's hinge the face
-the leaf does not stand in front of). The rectangle
+face that was scanned and averaged over the faces. A face scanned from afar
+shows its points in columns, so its edge lies between the last one and where
+the next would have fallen: half way is taken (:func:`column_gap`). A jamb
+both faces measured also gives each face's stretch, :attr:`Measured.sides`,
+for the caller to choose from: where the two meet, no face reaching into the
+opening (:func:`meet`), or beside an open leaf's hinge the face the leaf does
+not stand in front of. The rectangle
 :func:`~.find_holes.find_holes` gives only says where to look. (The wall
 stage takes an exterior wall's thickness from the reveals itself:
 :mod:`scan2bim.walls.pair_faces`.)
@@ -113,7 +116,7 @@ def column_gap(values, last, upper, *, settings):
         return 0.0
     cuts = np.flatnonzero(np.diff(back) > spread) + 1
     columns = [c for c in np.split(back, cuts) if len(c) >= least]
-    if len(columns) < 2 or len(cuts) == 0:
+    if len(columns) < 2:
         return 0.0
     gap = float(np.median(columns[1]) - np.median(columns[0]))
     return gap if 2.0 * spread <= gap <= settings.column_gap_max else 0.0
@@ -150,11 +153,11 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
     Each edge is measured first on its reveal (a jamb, the sill's top, the
     lintel's soffit: points on one plane inside the wall's thickness), which
     furniture in front of the wall rarely hides; failing that, where the faces'
-    points stop (averaged over both faces where both were scanned; where they
-    differ by ``shadow_edge`` and two cells or more, the one nearer the
-    opening: the other stopped at a shadow), in the
-    rows and columns of the opening (measured twice: first in the hole's,
-    which may reach below its sill or above its head). An edge neither shows
+    points stop (half a column in from each face's last column, averaged over
+    both faces where both were scanned; where they differ by ``shadow_edge``
+    and two cells or more, the one nearer the opening: the other stopped at a
+    shadow), in the rows and columns of the opening (measured twice: first in
+    the hole's, which may reach below its sill or above its head). An edge neither shows
     is ``unseen``: it is where the hole's cells that rays crossed or nothing hid
     end (with ``edges_from`` "rays", a sparse scan's, the edges are looked for,
     and kept, around the cells rays passed through instead of the whole hole).
