@@ -80,6 +80,7 @@ def adapt_settings(settings, spacing):
         max_face_gap=s.max_face_gap * f, top_band=s.top_band * f, top_search=s.top_search * f * f,
         merge_offset=s.merge_offset * f * f, exterior_extension=s.exterior_extension * f,
         edge_faces="always" if s.edge_faces == "sparse" else s.edge_faces, reveal_gap=s.reveal_gap * f,
+        reveal_tail_depth=s.reveal_tail_depth * f,
         isolation_radius=s.isolation_radius * f,
         direction_separation=max(min(s.direction_separation * f * f, s.max_adapt_separation), s.direction_separation),
         direction_tolerance=max(min(s.direction_tolerance * f, s.max_adapt_tolerance), s.direction_tolerance),

@@ -291,7 +291,8 @@ def reveal_depth(face, body, columns, *, settings=WallSettings()):
     The columns seen behind a wall's inside face, within ``max_thickness``
     and the face's length, are the sides and sills of its openings, up to the
     first break of ``reveal_gap`` in depth; the deepest of them (all but the
-    ``reveal_share`` deepest) is the outside face.
+    ``reveal_share`` deepest) that ``reveal_tail_columns`` others back up,
+    within ``reveal_tail_depth`` in front of it, is the outside face.
     """
     s = settings
     if columns is None or len(columns) == 0:
@@ -307,6 +308,12 @@ def reveal_depth(face, body, columns, *, settings=WallSettings()):
     gaps = np.flatnonzero(np.diff(np.r_[2 * s.face_band, depth]) > s.reveal_gap)
     if len(gaps):
         depth = depth[:gaps[0]]
+    if len(depth) < s.min_reveal_columns:
+        return None
+    # the outside face is where the reveals end, not a lone column deeper (range noise at a grazing view, a
+    # stray point): the deepest column counts with reveal_tail_columns others just in front of it
+    backed = np.arange(len(depth)) - np.searchsorted(depth, depth - s.reveal_tail_depth) >= s.reveal_tail_columns
+    depth = depth[:int(np.flatnonzero(backed)[-1]) + 1] if backed.any() else depth[:0]
     if len(depth) < s.min_reveal_columns:
         return None
     return float(np.quantile(depth, 1.0 - s.reveal_share))

@@ -177,6 +177,10 @@ class WallSettings:
                                 "behind the face (beyond it: things seen through the opening).", low=0.0, high=1.0)
     min_reveal_columns: int = setting(20, "Fewest columns behind an exterior wall's inside face needed to "
                                       "measure its thickness from the reveals.", low=1, high=10000)
+    reveal_tail_columns: int = setting(1, "... the deepest reveal column counts only with at least this many "
+                                       "others within reveal_tail_depth in front of it (a lone deeper one is "
+                                       "noise, or something outside).", low=0, high=1000)
+    reveal_tail_depth: float = setting(0.02, "... within this depth (m).", low=0.001, high=0.5)
     min_single_length: float = setting(1.0, "An inside wall seen from one side only must be at least this long "
                                        "(m); shorter lone faces are clutter.", low=0.0, high=20.0)
     # regularise_walls

@@ -143,6 +143,21 @@ def test_things_seen_through_an_opening_beyond_the_reveals_do_not_deepen_the_wal
     assert reveal_depth(face, +1.0, cols) == pytest.approx(0.30, abs=0.02)
 
 
+def test_a_lone_column_a_few_centimetres_deeper_than_the_reveals_does_not_deepen_the_wall():
+    from scan2bim.walls.clean_storey import Columns
+    from scan2bim.walls.find_wall_planes import Face
+    from scan2bim.walls.pair_faces import reveal_depth
+    rng = np.random.default_rng(7)
+    face = Face(0, 0.0, 5.0, 0.0, 4.0, 1.0, 2.6, 0.05, 1.0, 200)
+    jambs = np.c_[rng.uniform(5.04, 5.30, 60), np.repeat([1.0, 2.2], 30)]            # 0.30 m deep reveals
+    # one column 7 cm deeper (range noise at a grazing view), within reveal_gap of the reveals: it made the
+    # wall 0.37 m thick
+    xy = np.r_[jambs, [[5.37, 1.6]]]
+    n = len(xy)
+    cols = Columns(xy, np.full(n, 5), np.zeros(n), np.full(n, 2.0), np.full(n, 9), np.zeros(n, dtype=bool))
+    assert reveal_depth(face, +1.0, cols) == pytest.approx(0.30, abs=0.01)
+
+
 @pytest.mark.parametrize("front, is_wall", [(4.2, False), (2.4, True)])
 def test_a_paired_cupboard_before_an_outer_wall_is_no_wall_but_a_partition_further_in_is(front, is_wall):
     from scan2bim.walls.find_wall_planes import Face
