@@ -12,7 +12,7 @@ wall's face, is not the face: where only the leaf was seen on one side, it
 takes the plane of the longer coplanar face of that side.
 """
 import logging
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.cluster.hierarchy import DisjointSet
@@ -285,8 +285,17 @@ def _paired_wall(lower, upper, interior, s):
                     top=max(f.top for f in allf), support=support, faces=len(allf))
 
 
+@dataclass(frozen=True)
+class Reveals:
+    """How deep behind a face the reveals reach (m), and on how many columns that was measured."""
+
+    depth: float
+    columns: int
+
+
 def reveal_depth(face, body, columns, *, settings=WallSettings()):
-    """How deep behind ``face`` (on the ``body`` side, +1 or -1 along its normal) the reveals reach, or None.
+    """How deep behind ``face`` (on the ``body`` side, +1 or -1 along its normal) the reveals reach: a
+    :class:`Reveals`, or None.
 
     The columns seen behind a wall's inside face, within ``max_thickness``
     and the face's length, are the sides and sills of its openings, up to the
@@ -316,7 +325,7 @@ def reveal_depth(face, body, columns, *, settings=WallSettings()):
     depth = depth[:int(np.flatnonzero(backed)[-1]) + 1] if backed.any() else depth[:0]
     if len(depth) < s.min_reveal_columns:
         return None
-    return float(np.quantile(depth, 1.0 - s.reveal_share))
+    return Reveals(float(np.quantile(depth, 1.0 - s.reveal_share)), int(len(depth)))
 
 
 def _wardrobe(i, faces, interior, s, besides=()):
@@ -351,11 +360,11 @@ def _single_face_wall(face, free, interior, columns, s):
     if not exterior and face.length < s.min_single_length:
         return None
     width = s.exterior_thickness if exterior else s.interior_thickness
-    assumed = True
+    assumed, seen = True, 0
     if exterior:
-        depth = reveal_depth(face, body, columns, settings=s)
-        if depth is not None and depth >= s.min_thickness:
-            width, assumed = depth, False
+        reveals = reveal_depth(face, body, columns, settings=s)
+        if reveals is not None and reveals.depth >= s.min_thickness:
+            width, assumed, seen = reveals.depth, False, reveals.columns
     return WallLine(face.direction, face.angle, face.offset + body * width / 2, face.t0, face.t1, width,
                     exterior=exterior, width_assumed=assumed, top=face.top, support=face.length * face.coverage,
-                    faces=1, body=int(body))
+                    faces=1, body=int(body), reveals=seen)

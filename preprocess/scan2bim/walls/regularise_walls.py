@@ -32,9 +32,15 @@ def _exterior(a, b):
     return ext.support >= inner.support
 
 
-def _merge_two(a, b):
+def _merge_two(a, b, s):
     wa, wb = max(a.support, 1e-6), max(b.support, 1e-6)
     measured = [w for w in (a, b) if not w.width_assumed]
+    if (len(measured) > 1 and all(w.body for w in measured)
+            and max(w.width for w in measured) - min(w.width for w in measured) > s.merge_width):
+        # seen from one side, each piece is as deep as its reveals were seen: where they disagree by more than
+        # merge_width, the piece measured on more reveal columns holds (a shadow or a sparse scan cuts a
+        # piece's reveals short; a few things seen through an opening deepen them)
+        measured = [max(measured, key=lambda w: w.reveals)]
     if measured:
         width = sum(w.width * max(w.support, 1e-6) for w in measured) / sum(max(w.support, 1e-6) for w in measured)
     else:
@@ -49,7 +55,7 @@ def _merge_two(a, b):
     return replace(a, offset=(centre(a) * wa + centre(b) * wb) / (wa + wb), t0=min(a.t0, b.t0),
                    t1=max(a.t1, b.t1), width=width, exterior=_exterior(a, b), width_assumed=not measured,
                    top=max(a.top, b.top), support=a.support + b.support, faces=a.faces + b.faces,
-                   body=body if single else 0)
+                   body=body if single else 0, reveals=sum(w.reveals for w in measured))
 
 
 def _offset_gap(a, b):
@@ -96,6 +102,10 @@ def merge_collinear(walls, *, interior=None, settings=WallSettings()):
 
     Exterior pieces are merged across longer gaps (``exterior_merge_gap``)
     where the room side of the gap lies inside the building (``interior``).
+    The merged width is the pieces' measured widths averaged over their
+    support; pieces of a wall seen from one side are as deep as their reveals
+    were seen, so one shallower than another by more than ``merge_width`` (a
+    shadow or a sparse scan cut its reveals short) is left out.
 
     >>> a = WallLine(0, 0.0, 0.0, 0.0, 2.0, 0.1, support=2.0)
     >>> b = WallLine(0, 0.0, 0.01, 2.3, 5.0, 0.11, support=2.7)
@@ -112,7 +122,7 @@ def merge_collinear(walls, *, interior=None, settings=WallSettings()):
         for w in walls:
             for k, o in enumerate(out):
                 if _same_run(o, w, settings, interior):
-                    out[k] = _merge_two(o, w)
+                    out[k] = _merge_two(o, w, settings)
                     changed = True
                     break
             else:

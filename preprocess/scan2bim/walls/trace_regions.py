@@ -227,14 +227,14 @@ def _one_sided_walls(faces, room_cells, strips, outline, free, columns, s):
         lo, hi = (float(np.mean(free.sample(f.point(ts, f.offset + side * s.free_probe), outside=False)))
                   for side in (-1.0, 1.0))
         body = +1.0 if hi < lo else -1.0
-        width, assumed = (s.exterior_thickness if exterior else s.interior_thickness), True
+        width, assumed, seen = (s.exterior_thickness if exterior else s.interior_thickness), True, 0
         if exterior:
-            depth = reveal_depth(f, body, columns, settings=s)
-            if depth is not None and depth >= s.min_thickness:
-                width, assumed = depth, False
+            reveals = reveal_depth(f, body, columns, settings=s)
+            if reveals is not None and reveals.depth >= s.min_thickness:
+                width, assumed, seen = reveals.depth, False, reveals.columns
         out.append(WallLine(f.direction, f.angle, f.offset + body * width / 2, t0, t1, width, exterior=exterior,
                             width_assumed=assumed, top=f.top, support=float(piece.length), faces=1,
-                            body=int(body)))
+                            body=int(body), reveals=seen))
     return out
 
 

@@ -44,6 +44,7 @@ class WallLine(PlanLine):
     support: float = 0.0          #: length backed by scanned faces
     faces: int = 0
     body: int = 0                 #: seen from one side only: +1/-1, the side (along n) the wall lies behind its face
+    reveals: int = 0              #: seen from one side only: the reveal columns its width was measured on
 
     @property
     def seen_face(self):

@@ -140,7 +140,7 @@ def test_things_seen_through_an_opening_beyond_the_reveals_do_not_deepen_the_wal
     xy = np.r_[jambs, clutter]
     n = len(xy)
     cols = Columns(xy, np.full(n, 5), np.zeros(n), np.full(n, 2.0), np.full(n, 9), np.zeros(n, dtype=bool))
-    assert reveal_depth(face, +1.0, cols) == pytest.approx(0.30, abs=0.02)
+    assert reveal_depth(face, +1.0, cols).depth == pytest.approx(0.30, abs=0.02)
 
 
 def test_a_lone_column_a_few_centimetres_deeper_than_the_reveals_does_not_deepen_the_wall():
@@ -155,7 +155,7 @@ def test_a_lone_column_a_few_centimetres_deeper_than_the_reveals_does_not_deepen
     xy = np.r_[jambs, [[5.37, 1.6]]]
     n = len(xy)
     cols = Columns(xy, np.full(n, 5), np.zeros(n), np.full(n, 2.0), np.full(n, 9), np.zeros(n, dtype=bool))
-    assert reveal_depth(face, +1.0, cols) == pytest.approx(0.30, abs=0.01)
+    assert reveal_depth(face, +1.0, cols).depth == pytest.approx(0.30, abs=0.01)
 
 
 @pytest.mark.parametrize("front, is_wall", [(4.2, False), (2.4, True)])

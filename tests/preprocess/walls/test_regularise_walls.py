@@ -70,3 +70,21 @@ def test_an_inside_wall_stays_inside_when_a_short_piece_of_it_backs_onto_an_unsc
     b = WallLine(0, 0.0, 2.0, 6.3, 8.0, 0.2, exterior=True, support=1.7)
     (m,) = merge_collinear([a, b])
     assert not m.exterior and (m.t0, m.t1) == (0.0, 8.0)
+
+
+def test_pieces_of_an_exterior_wall_seen_from_one_side_that_disagree_take_the_depth_seen_on_more_reveals():
+    # one outer wall, its inside face at offset 0 and its body at +n, in two pieces: the first's reveals
+    # measured 0.49 m deep on 300 columns, the second's only 0.14 m on 50 (a shadow cut them short). Averaged
+    # over their lengths the wall came out 0.35 m thick
+    a = WallLine(0, 0.0, 0.49 / 2, 0.0, 2.6, 0.49, exterior=True, support=2.6, faces=1, body=1, reveals=300)
+    b = WallLine(0, 0.0, 0.14 / 2, 2.7, 4.6, 0.14, exterior=True, support=1.9, faces=1, body=1, reveals=50)
+    (w,) = merge_collinear([a, b])
+    assert w.width == pytest.approx(0.49) and w.offset == pytest.approx(0.49 / 2)     # the face stays at 0
+    # a few columns of things seen through an opening, 0.6 m deep, do not deepen it either
+    c = WallLine(0, 0.0, 0.6 / 2, 2.7, 4.6, 0.6, exterior=True, support=1.9, faces=1, body=1, reveals=27)
+    (w,) = merge_collinear([a, c])
+    assert w.width == pytest.approx(0.49)
+    # pieces whose reveals agree within merge_width are averaged
+    d = WallLine(0, 0.0, 0.47 / 2, 2.7, 4.6, 0.47, exterior=True, support=1.9, faces=1, body=1, reveals=200)
+    (w,) = merge_collinear([a, d])
+    assert 0.47 < w.width < 0.49
