@@ -104,8 +104,9 @@ def merge_collinear(walls, *, interior=None, settings=WallSettings()):
     where the room side of the gap lies inside the building (``interior``).
     The merged width is the pieces' measured widths averaged over their
     support; pieces of a wall seen from one side are as deep as their reveals
-    were seen, so one shallower than another by more than ``merge_width`` (a
-    shadow or a sparse scan cut its reveals short) is left out.
+    were seen, so where two differ by more than ``merge_width`` (a shadow or a
+    sparse scan cut one's reveals short, or a few things seen through an
+    opening deepened them), the one measured on more reveal columns holds.
 
     >>> a = WallLine(0, 0.0, 0.0, 0.0, 2.0, 0.1, support=2.0)
     >>> b = WallLine(0, 0.0, 0.01, 2.3, 5.0, 0.11, support=2.7)

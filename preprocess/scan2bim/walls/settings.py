@@ -186,9 +186,9 @@ class WallSettings:
     # regularise_walls
     merge_offset: float = setting(0.04, "Collinear walls whose centre-lines are this close (m) are merged.",
                                   low=0.0, high=1.0)
-    merge_width: float = setting(0.04, "... and whose thicknesses differ by at most this (m). Of the pieces of "
-                                 "an exterior wall seen from one side, one whose reveals came out shallower than "
-                                 "another's by more than this was cut short, and is left out of its thickness.",
+    merge_width: float = setting(0.04, "... and whose thicknesses differ by at most this (m). Pieces of an "
+                                 "exterior wall seen from one side whose reveal depths differ by more than this "
+                                 "take the thickness of the one measured on more reveal columns.",
                                  low=0.0, high=1.0)
     merge_gap: float = setting(2.0, "... and whose ends are at most this far apart (m).", low=0.0, high=10.0)
     junction_snap: float = setting(0.45, "A wall end this close (m) to another wall's centre-line (beyond "
