@@ -57,7 +57,7 @@ import numpy as np
 from scipy import ndimage
 
 from .find_holes import RECESS, Hole, cell_counts
-from .measure_openings import column_gap, meet, plane_median
+from .measure_openings import face_stretch, meet, plane_median
 from .row_ends import row_ends
 
 
@@ -88,7 +88,7 @@ def _one_side(u, v, depth, frame, settings):
     """Closed doors seen on one side (``depth`` behind its face): ``((u0, u1, v0, v1, share), (seen0, seen1),
     (stretch0, stretch1))`` each, ``seen`` telling whether that jamb is where the face resumes or its reveal
     (else the leaf's last points), ``stretch`` the ``(lo, hi)`` its points put it in (a face scanned in
-    columns: from its last one to where the next would have fallen, :func:`.measure_openings.column_gap`;
+    columns: from its last one to where the next would have fallen, :func:`.measure_openings.face_stretch`;
     the jamb is its middle)."""
     cell = settings.cell
     shape = (max(1, int(math.ceil(frame.length / cell))), max(1, int(math.ceil(frame.height / cell))))
@@ -146,8 +146,7 @@ def _one_side(u, v, depth, frame, settings):
             elif keep.sum() >= settings.min_edge_points:
                 edges[k] = _edge(values[keep], across[keep], cell, upper)
                 if k < 2:
-                    gap = column_gap(values[keep], edges[k], upper, settings=settings)
-                    stretches[k] = (edges[k], edges[k] + gap) if upper else (edges[k] - gap, edges[k])
+                    stretches[k] = face_stretch(values[keep], edges[k], upper, settings=settings)
                     edges[k] = sum(stretches[k]) / 2.0
             else:
                 seen = False

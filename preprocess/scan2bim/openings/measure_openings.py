@@ -91,8 +91,14 @@ def _edge(values, across, low, high, upper, settings):
         return None
     per_row = row_ends(values[keep], across[keep], settings.cell, upper)
     q = settings.edge_row_quantile
-    last = float(np.quantile(per_row, q if upper else 1.0 - q))
-    gap = column_gap(values[keep], last, upper, settings=settings)
+    return face_stretch(values[keep], float(np.quantile(per_row, q if upper else 1.0 - q)), upper,
+                        settings=settings)
+
+
+def face_stretch(values, last, upper, *, settings):
+    """``(lo, hi)``, where an edge lies whose face's points ``values`` stop at ``last`` (the hole above
+    ``last`` when ``upper``): from the last column to where the next would have fallen (:func:`column_gap`)."""
+    gap = column_gap(values, last, upper, settings=settings)
     return (last, last + gap) if upper else (last - gap, last)
 
 
@@ -200,9 +206,7 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
         def band(u, v):
             return (v >= v0 + c) & (v <= v1 - c), (u >= u0 + c) & (u <= u1 - c)
 
-        edges = {"u0": [], "u1": [], "v0": [], "v1": []}        # each face's last points
-        spans = {"u0": [], "u1": [], "v0": [], "v1": []}        # and the stretch the edge lies in
-        jambs = {"u0": [], "u1": []}        # per face, left then right: each jamb's stretch or None
+        per_face = {"u0": [], "u1": [], "v0": [], "v1": []}     # left face, then right: each's stretch or None
         faces = 0
         for u, v in on_faces:
             rows, cols = band(u, v)
@@ -213,11 +217,10 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
             if found["u0"] is not None and found["u1"] is not None:
                 faces += 1
             for key, value in found.items():
-                if value is not None:
-                    edges[key].append(value[0] if _FACE_BELOW[key] else value[1])
-                    spans[key].append(value)
-                if key in jambs:
-                    jambs[key].append(value)
+                per_face[key].append(value)
+        spans = {key: [span for span in pair if span is not None] for key, pair in per_face.items()}
+        # each face's last points: where a stretch meets the face
+        edges = {key: [span[0] if _FACE_BELOW[key] else span[1] for span in seen] for key, seen in spans.items()}
         u, v = in_wall
         rows, cols = band(u, v)
         reveal = {"u0": plane_median(u[rows & (u >= hu0 - s) & (u <= uc)], settings),
@@ -233,8 +236,8 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
                     reveal[key] = None
         got, unseen, sides = {}, [], {}
         for key, values in edges.items():
-            if key in jambs and reveal[key] is None and len(values) > 1:
-                sides[key] = tuple(jambs[key])
+            if key in ("u0", "u1") and reveal[key] is None and len(values) > 1:
+                sides[key] = tuple(per_face[key])
             middles = [sum(span) / 2.0 for span in spans[key]]
             if values and max(values) - min(values) >= max(settings.shadow_edge, 2.0 * c):
                 # the faces disagree by more than noise and two cells (a sparse scan's face may stop a cell
@@ -291,8 +294,7 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
                 got[key] = float(edge)
                 unseen.append(key)
     # each face's stretch, covering the rays (so does any edge taken within it)
-    sides = tuple((key,) + tuple(tuple(float(_cover(dict(got, **{key: end}), covered)[key]) for end in span)
-                                 for span in pair)
+    sides = tuple((key,) + tuple(tuple(_cover_edge(key, end, covered) for end in span) for span in pair)
                   for key, pair in sides.items() if key not in unseen and key not in revealed)
     got = _cover(got, covered)
     limits = tuple((key, float(bound[key])) for key in unseen if key in bound)
@@ -397,8 +399,13 @@ def _ray_box(rays, box, settings):
 def _cover(edges, covered):
     """The edges moved out, where needed, to cover the rectangle ``covered`` (:func:`_ray_box`; ``None``:
     as they are)."""
+    return {key: _cover_edge(key, value, covered) for key, value in edges.items()}
+
+
+def _cover_edge(key, value, covered):
+    """Edge ``key`` at ``value``, moved out where needed to cover the rectangle ``covered`` (``None``: as it
+    is)."""
     if covered is None:
-        return edges
-    u0, u1, v0, v1 = covered
-    return {"u0": min(edges["u0"], u0), "u1": max(edges["u1"], u1),
-            "v0": min(edges["v0"], v0), "v1": max(edges["v1"], v1)}
+        return value
+    bound = covered[("u0", "u1", "v0", "v1").index(key)]
+    return float(min(value, bound) if _FACE_BELOW[key] else max(value, bound))
