@@ -328,6 +328,18 @@ def reveal_depth(face, body, columns, *, settings=WallSettings()):
     return Reveals(float(np.quantile(depth, 1.0 - s.reveal_share)), int(len(depth)))
 
 
+def one_sided_width(face, body, exterior, columns, *, settings=WallSettings()):
+    """The width of a wall seen only on ``face`` (its body on the ``body`` side): ``(width, assumed, reveal
+    columns)``. An exterior wall is as deep as its reveals (:func:`reveal_depth`, at least ``min_thickness``),
+    else ``exterior_thickness``; an inside one ``interior_thickness``; both assumed."""
+    s = settings
+    if exterior:
+        reveals = reveal_depth(face, body, columns, settings=s)
+        if reveals is not None and reveals.depth >= s.min_thickness:
+            return reveals.depth, False, reveals.columns
+    return (s.exterior_thickness if exterior else s.interior_thickness), True, 0
+
+
 def _wardrobe(i, faces, interior, s, besides=()):
     """Whether ``faces[i]`` is a face of tall furniture against an outer wall: a longer parallel face with the
     outside behind it runs within ``furniture_depth`` of it, along ``furniture_overlap`` of its length.
@@ -359,12 +371,7 @@ def _single_face_wall(face, free, interior, columns, s):
     exterior = _outside_behind(interior, face, body, ts, s) > 0.5
     if not exterior and face.length < s.min_single_length:
         return None
-    width = s.exterior_thickness if exterior else s.interior_thickness
-    assumed, seen = True, 0
-    if exterior:
-        reveals = reveal_depth(face, body, columns, settings=s)
-        if reveals is not None and reveals.depth >= s.min_thickness:
-            width, assumed, seen = reveals.depth, False, reveals.columns
+    width, assumed, seen = one_sided_width(face, body, exterior, columns, settings=s)
     return WallLine(face.direction, face.angle, face.offset + body * width / 2, face.t0, face.t1, width,
                     exterior=exterior, width_assumed=assumed, top=face.top, support=face.length * face.coverage,
                     faces=1, body=int(body), reveals=seen)

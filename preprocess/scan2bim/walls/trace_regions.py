@@ -35,7 +35,7 @@ import shapely
 from scipy import ndimage
 from shapely.geometry import LineString, Polygon
 
-from .pair_faces import reveal_depth, snap_door_leaves
+from .pair_faces import one_sided_width, snap_door_leaves
 from .plan_raster import Raster
 from .settings import WallSettings
 from .wall_line import WallLine
@@ -227,11 +227,7 @@ def _one_sided_walls(faces, room_cells, strips, outline, free, columns, s):
         lo, hi = (float(np.mean(free.sample(f.point(ts, f.offset + side * s.free_probe), outside=False)))
                   for side in (-1.0, 1.0))
         body = +1.0 if hi < lo else -1.0
-        width, assumed, seen = (s.exterior_thickness if exterior else s.interior_thickness), True, 0
-        if exterior:
-            reveals = reveal_depth(f, body, columns, settings=s)
-            if reveals is not None and reveals.depth >= s.min_thickness:
-                width, assumed, seen = reveals.depth, False, reveals.columns
+        width, assumed, seen = one_sided_width(f, body, exterior, columns, settings=s)
         out.append(WallLine(f.direction, f.angle, f.offset + body * width / 2, t0, t1, width, exterior=exterior,
                             width_assumed=assumed, top=f.top, support=float(piece.length), faces=1,
                             body=int(body), reveals=seen))
