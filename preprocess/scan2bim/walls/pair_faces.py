@@ -212,15 +212,25 @@ def pair_faces(faces, free, interior, *, columns=None, ceiling_seen=None, sensor
         role.setdefault(i, +1)
         role.setdefault(j, -1)
     sets = DisjointSet(range(len(faces)))
+    two_sided = set()
     for i, j, w in pairs:
         if role.get(i) == +1 and role.get(j) == -1 and w <= best[i] + s.merge_width \
                 and w <= best[j] + s.merge_width:
             sets.merge(i, j)
+            if not _seen_from_one_side(faces[i], faces[j], sensors, s):
+                two_sided.add(i)
     walls = []
     for group in sets.subsets():
         group = sorted(group)
         if any(_wardrobe(g, faces, interior, s, besides=group) for g in group):
             continue
+        if len(group) > 1 and two_sided.isdisjoint(group):
+            # no pair of it was seen from both sides: its longest face is the wall, the others are things seen
+            # through an opening in it or standing in front of it
+            longest = max(group, key=lambda g: faces[g].length)
+            log.debug("faces at %s seen from one side only: the wall is the one at %.3f",
+                      ", ".join("%.3f" % faces[g].offset for g in group), faces[longest].offset)
+            group = [longest]
         if len(group) > 1:
             walls.append(_paired_wall([faces[g] for g in group if role.get(g) == +1],
                                       [faces[g] for g in group if role.get(g) == -1], interior, s))
@@ -231,6 +241,27 @@ def pair_faces(faces, free, interior, *, columns=None, ceiling_seen=None, sensor
     walls.sort(key=lambda w: (w.direction, w.offset, w.t0))
     log.debug("%d faces -> %d pairs -> %d walls", len(faces), len(pairs), len(walls))
     return walls
+
+
+def _seen_from_one_side(a, b, sensors, s):
+    """Whether every station stood on the same side of both faces ``a`` and ``b``, ``face_band`` clear of them.
+
+    A straight ray from such a station meets the farther face from the near
+    side, so that face faces the stations and is not the wall's other face,
+    which would face away from them: it is a thing seen through an opening in
+    the nearer face (a leaf or a pane in a doorway), or the wall behind
+    furniture. Stations of unknown position (nan) may have stood anywhere.
+    """
+    if sensors is None or len(sensors) == 0 or not bool(np.isfinite(sensors).all()):
+        return False
+    xy = np.asarray(sensors, dtype=np.float64)[:, :2]
+    lo, hi = sorted((a, b), key=lambda f: f.offset)
+
+    def line(f):   # the face's own offset at each station's place along it
+        return f.offset + f.slope * (xy @ f.along - f.slope_at)
+
+    d = xy @ lo.normal
+    return bool(np.all(d < line(lo) - s.face_band) or np.all(d > line(hi) + s.face_band))
 
 
 def _in_front_of_exterior(i, j, faces, interior, s, *, inside_only=False):

@@ -203,3 +203,32 @@ def test_with_a_station_outside_or_unknown_the_face_in_front_may_be_the_walls_in
     stations = np.array([[2.0, 2.0, 1.5], other])        # one scanned the facade, or may have
     (wall,) = pair_faces(faces, free, inside, ceiling_seen=ceiling, sensors=stations)
     assert not wall.width_assumed and wall.width == pytest.approx(0.32)
+
+
+def _pane_case():
+    """An outer wall's inside face at x = 4 and, 9 cm behind it, a 1 m face standing in one of its openings."""
+    from scan2bim.walls.find_wall_planes import Face
+    from scan2bim.walls.plan_raster import Raster
+    inside = Raster(0.0, 0.0, 0.1, np.zeros((100, 100), dtype=bool))
+    inside.values[:42, :] = True                     # the building lies at x < 4.2
+    ceiling = Raster(0.0, 0.0, 0.05, np.zeros((200, 200), dtype=bool))
+    free = Raster(0.0, 0.0, 0.05, np.zeros((200, 200), dtype=bool))
+    free.values[:79, :] = True                       # the floor is seen in the room up to the wall
+    wall = Face(0, 0.0, 4.0, 0.0, 8.0, 1.0, 2.6, 0.8, 0.9, 400)
+    pane = Face(0, 0.0, 4.09, 3.0, 4.0, 0.0, 2.6, 1.0, 0.3, 6)
+    return [wall, pane], free, ceiling, inside
+
+
+def test_a_face_behind_a_walls_inside_face_seen_only_from_the_room_is_not_the_walls_other_face():
+    faces, free, ceiling, inside = _pane_case()
+    # one station, in the room: it cannot see the outer face of the wall, which faces away from it
+    (wall,) = pair_faces(faces, free, inside, ceiling_seen=ceiling, sensors=np.array([[2.0, 4.0, 1.5]]))
+    assert wall.exterior and wall.width_assumed and wall.width == 0.30
+    assert (wall.t0, wall.t1) == (0.0, 8.0) and wall.offset == pytest.approx(4.15)
+
+
+def test_with_a_station_on_each_side_the_face_behind_is_the_walls_other_face():
+    faces, free, ceiling, inside = _pane_case()
+    stations = np.array([[2.0, 4.0, 1.5], [6.0, 4.0, 1.5]])
+    (wall,) = pair_faces(faces, free, inside, ceiling_seen=ceiling, sensors=stations)
+    assert not wall.width_assumed and wall.width == pytest.approx(0.09)
