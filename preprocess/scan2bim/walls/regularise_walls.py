@@ -253,6 +253,8 @@ def close_outline(walls, *, interior=None, settings=WallSettings()):
     both extended to the intersection of their centre-lines when neither has to
     grow more than ``exterior_extension`` (or ``exterior_merge_gap`` where the
     room side of the extension lies inside the building); the closest pairs first.
+    An end may also lie past the corner, up to ``junction_snap`` beyond the
+    other wall's face (its face ran on to the unseen wall's), and is moved back.
 
     >>> a = WallLine(0, 0.0, 0.0, 0.0, 2.0, 0.3, exterior=True)            # x = 0, y 0..2
     >>> b = WallLine(1, np.pi / 2, 4.0, -5.0, -1.5, 0.3, exterior=True)    # y = 4, x 1.5..5
@@ -276,12 +278,14 @@ def close_outline(walls, *, interior=None, settings=WallSettings()):
             sb = float((a.offset * a.normal + sa * a.along) @ b.along)
             grow_a = (a.t0 - sa) if ea == 0 else (sa - a.t1)
             grow_b = (b.t0 - sb) if eb == 0 else (sb - b.t1)
-            def fits(w, e, grow, t):
-                if grow < -tol or grow > s.exterior_merge_gap:
+            def fits(w, e, grow, t, other):
+                # an end may also lie past the corner, as far as a junction snaps (its face ran on to the other
+                # wall's face, which no pair or snap then ended at the centre-line)
+                if grow < -(tol + s.junction_snap + 0.5 * other.width) or grow > s.exterior_merge_gap:
                     return False
                 return grow <= s.exterior_extension or _inside_run(w, w.t0 if e == 0 else w.t1, t, interior, s)
 
-            if fits(a, ea, grow_a, sa) and fits(b, eb, grow_b, sb):
+            if fits(a, ea, grow_a, sa, b) and fits(b, eb, grow_b, sb, a):
                 options.append((max(grow_a, grow_b), ia, ea, sa, ib, eb, sb))
     used = set()
     for _, ia, ea, sa, ib, eb, sb in sorted(options):

@@ -51,6 +51,15 @@ def test_an_unseen_exterior_corner_is_closed():
     assert np.allclose(out[0].end, (0.0, 5.0)) and np.allclose(out[1].end, (0.0, 5.0))
 
 
+def test_an_unseen_exterior_corner_is_closed_where_one_wall_runs_past_it_to_the_missing_walls_face():
+    # the wall at x = 0 was seen only up to y = 2.5; the one at y = 5 runs on to x = -0.2, where its inside
+    # face met the unseen wall's: both end at the corner of their centre-lines, the envelope closed
+    a = WallLine(0, 0.0, 0.0, 0.0, 2.5, 0.4, exterior=True)
+    b = WallLine(1, np.pi / 2, 5.0, -6.0, 0.2, 0.4, exterior=True)
+    out = close_outline([a, b])
+    assert np.allclose(out[0].end, (0.0, 5.0)) and np.allclose(out[1].end, (0.0, 5.0))
+
+
 def test_no_walls_stay_no_walls():
     assert regularise_walls([]) == []
 
