@@ -163,7 +163,9 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
     both faces where both were scanned; where they differ by ``shadow_edge``
     and two cells or more, the one nearer the opening: the other stopped at a
     shadow), in the rows and columns of the opening (measured twice: first in
-    the hole's, which may reach below its sill or above its head). An edge neither shows
+    the hole's, which may reach below its sill or above its head; a sill or head
+    the second measure's thin band shows no face for is looked for a third time,
+    in the columns between the jambs over the hole's rows). An edge neither shows
     is ``unseen``: it is where the hole's cells that rays crossed or nothing hid
     end (with ``edges_from`` "rays", a sparse scan's, the edges are looked for,
     and kept, around the cells rays passed through instead of the whole hole).
@@ -264,6 +266,18 @@ def measure_opening(near, frame, hole, rays=None, *, settings, rasters=None):
         # the hole's rows were mostly wall (it grew along a shadow's edge above or below the opening): its
         # jambs came out at the middle; measured in the rows and columns rays crossed instead
         got, unseen, faces, revealed, sides = measure(*(float(x) for x in hole.seed))
+    # measured again in a thin band, the sill or head may have lost its face: a face seen from afar, in columns
+    # too far apart for the band to hold one. Where the jambs stand apart, they are looked for again in the
+    # columns between them, over the hole's rows
+    lost = [key for key in ("v0", "v1") if key in unseen]
+    if lost and got["u1"] - got["u0"] > 2 * c:
+        again = _cover(got, covered)
+        v_got, v_unseen, _, v_revealed, _ = measure(again["u0"], again["u1"], hv0, hv1)
+        for key in (k for k in lost if k not in v_unseen):
+            got[key] = v_got[key]
+            unseen.remove(key)
+            if key in v_revealed:
+                revealed.append(key)
     # a jamb no face or reveal showed near the cells rays crossed may still show its reveal farther out, where
     # the station that saw it had no ray through the opening beside it: looked for up to where the faces resume
     bound = dict(zip(("u0", "u1", "v0", "v1"), hole.bound)) if visible is not None and hole.bound else {}

@@ -210,3 +210,25 @@ def test_a_face_scanned_in_columns_5_cm_apart_puts_each_jamb_half_a_column_in_fr
         errors += [m.u0 - window[0], m.u1 - window[1]]
     errors = np.abs(errors)
     assert errors.max() <= 0.026 and errors.mean() <= 0.015
+
+
+def test_a_sill_and_head_on_a_face_seen_in_columns_23_cm_apart_are_measured_between_the_jambs():
+    # a face seen at a grazing angle, as columns 23 cm apart, beside and under and over a window (1.0-2.05 m,
+    # sill 1.09, head 2.70 m); the start jamb's reveal seen face-on; no ray through it, entries only near the
+    # end. The hole ran on past the end jamb and down and up the sparse face. Measured in its columns, the face
+    # beside the window put the sill and head at mid-height; measured again in a thin band, no column stood
+    # in it: both were left unseen, at the hole's 0.24 and 2.88 m, and the window read as a doorway. Between
+    # the jambs, over the hole's rows, the face's columns under and over the window show both
+    frame = wall_frame(Wall("W1", "Level 0", (0.0, 0.0), (5.0, 0.0), 0.4, 2.9), floor=0.0)
+    window = (1.0, 2.05, 1.09, 2.70)
+    for phase in (0.05, 0.1, 0.15, 0.2):
+        u, v = [g.ravel() for g in np.meshgrid(np.arange(phase, 5.0, 0.23), np.arange(0.005, 2.9, 0.04))]
+        keep = ~((u > window[0]) & (u < window[1]) & (v > window[2]) & (v < window[3]))
+        depth, height = np.meshgrid(np.arange(-0.18, -0.03, 0.03), np.arange(1.1, 2.7, 0.05))
+        u = np.r_[u[keep], np.full(depth.size, 1.0)]
+        n, v = np.r_[np.full(keep.sum(), -0.2), depth.ravel()], np.r_[v[keep], height.ravel()]
+        hole = Hole(THROUGH, 1.0, 2.52, 0.24, 2.88, 0, 0.05, seed=(1.76, 2.0, 1.12, 2.56), entries=92,
+                    visible=(1.0, 2.52, 0.24, 2.88))
+        m = measure_opening(_points(u, n, v), frame, hole, settings=OpeningSettings())
+        assert abs(m.v0 - 1.09) <= 0.01 and abs(m.v1 - 2.70) <= 0.03 and m.unseen == (), phase
+        assert abs(m.u0 - 1.0) <= 0.01 and 2.05 <= m.u1 <= 2.05 + 0.23, phase
