@@ -312,8 +312,11 @@ def _paired_wall(lower, upper, interior, s):
     out_hi = 1.0 - _share(interior, ref, centre + width / 2 + probe, ts, outside=False)
     exterior = max(out_lo, out_hi) > 0.5
     support = float(np.mean(~np.isnan(dl) | ~np.isnan(du)) * (t1 - t0))
+    lengths = np.array([f.length for f in allf])
+    slope = float(np.average([f.slope for f in allf], weights=lengths)) if lengths.sum() > 0 else 0.0
     return WallLine(ref.direction, ref.angle, centre, t0, t1, width, exterior=exterior, width_assumed=False,
-                    top=max(f.top for f in allf), support=support, faces=len(allf))
+                    top=max(f.top for f in allf), support=support, faces=len(allf), slope=slope,
+                    slope_at=float(np.mean(ts[both])))
 
 
 @dataclass(frozen=True)
@@ -405,4 +408,4 @@ def _single_face_wall(face, free, interior, columns, s):
     width, assumed, seen = one_sided_width(face, body, exterior, columns, settings=s)
     return WallLine(face.direction, face.angle, face.offset + body * width / 2, face.t0, face.t1, width,
                     exterior=exterior, width_assumed=assumed, top=face.top, support=face.length * face.coverage,
-                    faces=1, body=int(body), reveals=seen)
+                    faces=1, body=int(body), reveals=seen, slope=face.slope, slope_at=face.slope_at)

@@ -55,19 +55,22 @@ def _merge_two(a, b, s):
     return replace(a, offset=(centre(a) * wa + centre(b) * wb) / (wa + wb), t0=min(a.t0, b.t0),
                    t1=max(a.t1, b.t1), width=width, exterior=_exterior(a, b), width_assumed=not measured,
                    top=max(a.top, b.top), support=a.support + b.support, faces=a.faces + b.faces,
-                   body=body if single else 0, reveals=sum(w.reveals for w in measured))
+                   body=body if single else 0, reveals=sum(w.reveals for w in measured),
+                   slope=(a.slope * wa + b.slope * wb) / (wa + wb),
+                   slope_at=(a.slope_at * wa + b.slope_at * wb) / (wa + wb))
 
 
 def _offset_gap(a, b):
-    """How far apart the centre-lines of two parallel pieces are, through a face seen from one side."""
+    """How far apart the centre-lines of two parallel pieces are, through a face seen from one side, where
+    they meet: each carried along its faces' own line (a direction a fraction of a degree off the wall's,
+    shared with a wall at a slightly different angle, puts the pieces' offsets at their middles apart)."""
+    t = (min(a.t1, b.t1) + max(a.t0, b.t0)) / 2.0
     if a.body or b.body:
         single, other = (a, b) if a.body else (b, a)
-        if other.body and other.body != single.body:
-            return abs(a.seen_face - b.seen_face)
         if other.body:
-            return abs(a.seen_face - b.seen_face)
-        return abs(single.seen_face - (other.offset - single.body * other.width / 2))
-    return abs(a.offset - b.offset)
+            return abs(a.offset_at(t, a.seen_face) - b.offset_at(t, b.seen_face))
+        return abs(single.offset_at(t, single.seen_face) - other.offset_at(t, other.offset - single.body * other.width / 2))
+    return abs(a.offset_at(t) - b.offset_at(t))
 
 
 def _inside_gap(a, b, interior, s):

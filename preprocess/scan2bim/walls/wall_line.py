@@ -45,6 +45,11 @@ class WallLine(PlanLine):
     faces: int = 0
     body: int = 0                 #: seen from one side only: +1/-1, the side (along n) the wall lies behind its face
     reveals: int = 0              #: seen from one side only: the reveal columns its width was measured on
+    #: how its faces' own line turns off its direction (as :class:`~.find_wall_planes.Face`): its offset at
+    #: ``t`` is ``offset + slope * (t - slope_at)``. The wall is drawn along its direction; this only tells
+    #: whether two pieces along one direction lie on one line where they meet
+    slope: float = 0.0
+    slope_at: float = 0.0
 
     @property
     def seen_face(self):
@@ -66,6 +71,14 @@ class WallLine(PlanLine):
     @property
     def end(self):
         return self.point(self.t1)
+
+    def offset_at(self, t, offset=None):
+        """The offset (``offset``, else the centre-line's) carried along the faces' own line to ``t``.
+
+        >>> WallLine(0, 0.0, 1.0, 0.0, 2.0, 0.1, slope=0.01, slope_at=1.0).offset_at(3.0)
+        1.02
+        """
+        return (self.offset if offset is None else offset) + self.slope * (t - self.slope_at)
 
     def with_ends(self, t0, t1):
         return replace(self, t0=float(t0), t1=float(t1))

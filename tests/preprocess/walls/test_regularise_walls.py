@@ -97,3 +97,19 @@ def test_pieces_of_an_exterior_wall_seen_from_one_side_that_disagree_take_the_de
     d = WallLine(0, 0.0, 0.47 / 2, 2.7, 4.6, 0.47, exterior=True, support=1.9, faces=1, body=1, reveals=200)
     (w,) = merge_collinear([a, d])
     assert 0.47 < w.width < 0.49
+
+
+@pytest.mark.parametrize("slope, merged", [(0.01, True), (0.0, False)])
+def test_pieces_of_a_wall_whose_faces_run_off_their_direction_merge_where_their_lines_meet(slope, merged):
+    # two pieces of one exterior wall seen from inside, along a direction shared with a wall at a slightly
+    # different angle: their faces run 0.57 degrees off it, so their offsets, taken at their middles 6 m
+    # apart, differ by 6 cm; carried along their faces' line to the gap they meet (with no slope, 6 cm apart
+    # they are two walls)
+    a = WallLine(0, 0.0, 0.15, -4.0, 0.0, 0.3, exterior=True, support=4.0, faces=1, body=1, slope=slope,
+                 slope_at=-2.0)
+    b = WallLine(0, 0.0, 0.15 + 6.0 * 0.01, 1.0, 7.0, 0.3, exterior=True, support=6.0, faces=1, body=1,
+                 slope=slope, slope_at=4.0)
+    out = merge_collinear([a, b])
+    assert (len(out) == 1) == merged
+    if merged:
+        assert (out[0].t0, out[0].t1) == (-4.0, 7.0) and out[0].offset_at(0.5) == pytest.approx(0.175)
