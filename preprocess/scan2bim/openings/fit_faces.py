@@ -11,7 +11,10 @@ too few points, or without a bin ``face_contrast`` times denser than the
 median one, or whose plane covers less than ``face_cover`` of the wall's length
 (a closed door leaf, a cabinet's front), keeps its nominal face. A wall drawn
 along its direction may run a fraction of a degree off its scanned faces: where
-both faces' lines (:func:`_slope`) turn alike, the frame turns with them.
+both faces' lines (:func:`_slope`) turn alike, the frame turns with them; where
+one face alone was seen (an exterior wall scanned from inside), it turns with
+that face when the face would otherwise leave its band (``face_inside``) at the
+wall's ends.
 
 >>> import numpy as np
 >>> from scan2bim.handoff.model import Wall
@@ -115,6 +118,11 @@ def fit_faces(near, frame, *, settings):
         (a, left_mid), (b, right_mid) = turns
         if abs(a - b) * frame.length / 2.0 < settings.face_bin and abs(a + b) / 2.0 * frame.length / 2.0 >= settings.face_bin:
             tilt, left, right = (a + b) / 2.0, left_mid, right_mid
+    elif len(turns) == 1 and turns[0] is not None and abs(turns[0][0]) * frame.length / 2.0 > settings.face_inside:
+        # one face seen (an exterior wall scanned from inside) that, with the frame left straight, would leave its
+        # band at the wall's ends (face_inside): the frame turns with it, the unseen face where the width puts it
+        tilt, mid = turns[0]
+        left, right = (mid, right) if left_points is not None else (left, mid)
     if not tilt and abs(left - frame.half) < settings.face_bin and abs(right + frame.half) < settings.face_bin:
         return frame
     if left - right < settings.face_bin:

@@ -30,3 +30,27 @@ def test_faces_along_the_centre_line_or_turning_apart_leave_it_straight():
     assert fit_faces(_faces(0.0, 0.0), FRAME, settings=OpeningSettings()).tilt == 0.0
     turn = np.tan(np.radians(0.5))
     assert fit_faces(_faces(turn, -turn), FRAME, settings=OpeningSettings()).tilt == 0.0
+
+
+def _one_face(length, turn, seed=4):
+    """The inside face only (an exterior wall scanned from inside) of a wall ``length`` m long, 0.3 m thick,
+    drawn ``turn`` (m per m) off its face about its middle."""
+    rng = np.random.default_rng(seed)
+    u = rng.uniform(0.0, length, 30000)
+    n = 0.15 + turn * (u - length / 2.0) + rng.normal(0.0, 0.002, u.size)
+    frame = wall_frame(Wall("W1", "Level 0", (0.0, 0.0), (length, 0.0), 0.3, 2.5), floor=0.0)
+    return WallPoints(u, n, rng.uniform(0.0, 2.5, u.size), np.arange(u.size)), frame
+
+
+def test_a_lone_face_that_would_leave_its_band_at_the_walls_ends_turns_the_frame():
+    # an 8 m exterior wall drawn along a direction shared with a wall 1.7 degrees off: its face runs 0.54
+    # degrees off it, 3.8 cm out of line at its ends, past the band a face's points are taken from
+    turn = np.tan(np.radians(0.54))
+    near, frame = _one_face(8.0, turn)
+    fitted = fit_faces(near, frame, settings=OpeningSettings())
+    assert fitted.tilt == pytest.approx(turn, abs=0.0005) and fitted.half == pytest.approx(0.15, abs=0.003)
+
+
+def test_a_lone_face_staying_within_its_band_leaves_the_frame_straight():
+    near, frame = _one_face(2.0, np.tan(np.radians(0.54)))       # 0.9 cm out at its ends
+    assert fit_faces(near, frame, settings=OpeningSettings()).tilt == 0.0
