@@ -106,7 +106,7 @@ def _storey_walls(points, storey, settings, stages, first_id, sensors=None):
     lines = stages.run(route.__name__, name, len(kept), route, kept, clean.free, clean.interior,
                        columns=clean.columns, ceiling_seen=clean.ceiling_seen, settings=ws, **own)
     lines = stages.run("regularise_walls", name, len(lines), regularise_walls, lines, interior=clean.interior,
-                       settings=ws)
+                       columns=clean.columns, settings=ws)
     walls = stages.run("measure_walls", name, len(lines), measure_walls, lines, level=name, floor=storey.floor,
                        ceiling=storey.ceiling, settings=ws, first_id=first_id)
     view = StoreyView(name, storey.floor, storey.ceiling, clean.density)

@@ -6,7 +6,9 @@ data, so angled walls keep their angle). Here collinear pieces of one wall
 duplicates are dropped, and every wall end near another wall's centre-line is
 moved onto the intersection of the two centre-lines: L junctions (both ends
 move), T junctions (the butting wall's end moves onto the through wall's
-centre-line) and X junctions (crossing walls stay whole). Walls are never split
+centre-line) and X junctions (crossing walls stay whole). An end that stops at
+a doorway, the short piece beyond it unseen, reaches the wall beyond where the
+columns under the ceiling show its lintel running on. Walls are never split
 where another wall meets them.
 """
 import logging
@@ -14,6 +16,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from .find_wall_planes import _bridged
 from .settings import WallSettings
 from .wall_line import WallLine
 
@@ -176,8 +179,21 @@ def drop_duplicates(walls, *, settings=WallSettings()):
     return sorted(keep, key=lambda w: (w.direction, w.offset, w.t0))
 
 
-def _end_moves(walls, s):
-    """For each wall end, the new ``t`` on the nearest other centre-line within reach (or None)."""
+def _over_a_doorway(w, t_from, t_to, lintels, s):
+    """Whether the columns ``lintels`` (plan points reaching the ceiling) on wall ``w``'s line, within its
+    half width and ``face_band``, cover ``min_top_coverage`` of the stretch from ``t_from`` to ``t_to``: the
+    wall runs on there above a doorway (its lintel), though no face of it was found beside the door."""
+    if lintels is None or not len(lintels):
+        return False
+    lo, hi = sorted((t_from, t_to))
+    on = np.abs(lintels @ w.normal - w.offset_at(lintels @ w.along)) <= w.width / 2 + s.face_band
+    return _bridged(lo, hi, np.sort(lintels[on] @ w.along), s)
+
+
+def _end_moves(walls, s, lintels=None):
+    """For each wall end, the new ``t`` on the nearest other centre-line within reach (or None): within
+    ``junction_snap`` beyond the other wall's face, or, where ``lintels`` show the wall running on above a
+    doorway to it, ``max_door_gap`` farther."""
     moves = {}
     cos_min = np.cos(np.radians(s.min_junction_angle))
     for ia, a in enumerate(walls):
@@ -198,8 +214,12 @@ def _end_moves(walls, s):
                 if not (b.t0 - reach_b <= tb <= b.t1 + reach_b):
                     continue
                 move = s_x - t_end
-                if abs(move) > s.junction_snap + 0.5 * b.width:
-                    continue
+                reach = s.junction_snap + 0.5 * b.width
+                if abs(move) > reach:
+                    outward = move > 0 if end == 1 else move < 0
+                    if not (outward and abs(move) <= reach + s.max_door_gap
+                            and _over_a_doorway(a, t_end, s_x, lintels, s)):
+                        continue
                 new_len = (a.t1 - s_x) if end == 0 else (s_x - a.t0)
                 if new_len < s.min_wall_length:
                     continue
@@ -209,8 +229,9 @@ def _end_moves(walls, s):
     return moves
 
 
-def snap_junctions(walls, *, settings=WallSettings()):
-    """Move every wall end near another wall's centre-line onto the intersection of the two.
+def snap_junctions(walls, *, settings=WallSettings(), lintels=None):
+    """Move every wall end near another wall's centre-line onto the intersection of the two (farther where
+    ``lintels``, the plan points of columns reaching the ceiling, show the wall running on over a doorway).
 
     >>> a = WallLine(0, 0.0, 0.0, 0.2, 3.8, 0.2)            # x = 0, y from 0.2 to 3.8
     >>> b = WallLine(1, np.pi / 2, 4.0, -3.9, -0.1, 0.2)     # y = 4, x from 0.1 to 3.9
@@ -219,7 +240,7 @@ def snap_junctions(walls, *, settings=WallSettings()):
     >>> snap_junctions([])
     []
     """
-    moves = _end_moves(list(walls), settings)
+    moves = _end_moves(list(walls), settings, lintels)
     out = []
     for i, w in enumerate(walls):
         t0 = moves[(i, 0)] if moves[(i, 0)] is not None else w.t0
@@ -301,12 +322,14 @@ def close_outline(walls, *, interior=None, settings=WallSettings()):
     return walls
 
 
-def regularise_walls(walls, *, interior=None, settings=WallSettings()):
+def regularise_walls(walls, *, interior=None, columns=None, settings=WallSettings()):
     """Merge collinear pieces, drop duplicates, snap the junctions, close the outline and drop stubs.
 
     ``interior`` (the building's inside raster) lets collinear exterior pieces
-    merge across long unseen gaps. Returns a list of :class:`WallLine`; ``[]``
-    for no walls.
+    merge across long unseen gaps; ``columns`` (the storey's wall-slice
+    :class:`~.clean_storey.Columns`) let a wall end that stops at a doorway
+    reach the wall beyond it where its lintel runs on. Returns a list of
+    :class:`WallLine`; ``[]`` for no walls.
 
     >>> regularise_walls([])
     []
@@ -314,7 +337,8 @@ def regularise_walls(walls, *, interior=None, settings=WallSettings()):
     s = settings
     walls = merge_collinear(walls, interior=interior, settings=s)
     walls = drop_duplicates(walls, settings=s)
-    walls = snap_junctions(walls, settings=s)
+    lintels = None if columns is None else columns.xy[columns.reach]
+    walls = snap_junctions(walls, settings=s, lintels=lintels)
     walls = close_outline(walls, interior=interior, settings=s)
     walls = merge_collinear(walls, settings=replace(s, merge_gap=0.0))
     walls = [w for w in walls if w.length >= s.min_wall_length]

@@ -113,3 +113,15 @@ def test_pieces_of_a_wall_whose_faces_run_off_their_direction_merge_where_their_
     assert (len(out) == 1) == merged
     if merged:
         assert (out[0].t0, out[0].t1) == (-4.0, 7.0) and out[0].offset_at(0.5) == pytest.approx(0.175)
+
+
+@pytest.mark.parametrize("over_the_door, joined", [(True, True), (False, False)])
+def test_a_wall_stopping_at_a_doorway_reaches_the_wall_beyond_where_its_lintel_runs_on(over_the_door, joined):
+    # a partition along y = 0 seen up to x = -0.9: a door and a 0.3 m piece that an open leaf hid lie between
+    # it and the wall at x = 0; the columns under the ceiling on its line (the lintel) show it runs on
+    from scan2bim.walls.regularise_walls import snap_junctions
+    partition = WallLine(0, np.pi / 2, 0.0, 0.9, 6.0, 0.14, support=5.1)       # t = -x: x from -0.9 to -6
+    cross = WallLine(1, 0.0, 0.0, -3.0, 3.0, 0.1, support=6.0)                 # x = 0, y from -3 to 3
+    lintel = np.c_[-np.arange(0.05, 0.9, 0.05), np.full(17, 0.06)] if over_the_door else np.zeros((0, 2))
+    out = snap_junctions([partition, cross], lintels=lintel)
+    assert np.allclose(out[0].start, (0.0, 0.0)) == joined
