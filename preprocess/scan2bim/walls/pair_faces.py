@@ -112,6 +112,29 @@ def snap_door_leaves(faces, *, settings=WallSettings()):
     return out
 
 
+def drop_repeated_faces(faces, *, settings=WallSettings()):
+    """``faces`` without those that repeat a longer face: on its line (within ``face_band``) and beside it over
+    ``furniture_overlap`` of their length. A short repeat of a wall's face has no partner of its own (the
+    longer face lies between it and the wall's other face) and would stand as a wall of assumed width.
+
+    >>> from scan2bim.walls.find_wall_planes import Face
+    >>> face = Face(0, 0.0, 1.0, 0.0, 3.0, 1.0, 2.4, 0.1, 1.0, 150)
+    >>> repeat = Face(0, 0.0, 1.001, -0.05, 1.0, 1.0, 2.4, 0.1, 0.55, 9)
+    >>> [f.cells for f in drop_repeated_faces([face, repeat])]
+    [150]
+    """
+    s = settings
+    keep = []
+    for f in faces:
+        if any(g is not f and g.direction == f.direction and g.length > f.length
+               and abs(g.offset - f.offset) <= s.face_band and _overlap(f, g) >= s.furniture_overlap * f.length
+               for g in faces):
+            log.debug("face at %.3f, t %.2f..%.2f repeats a longer face on its line", f.offset, f.t0, f.t1)
+            continue
+        keep.append(f)
+    return keep
+
+
 def candidate_pairs(faces, free, *, settings=WallSettings(), whole_cells=False):
     """Pairs ``(i, j, width)`` of faces that may be the two faces of one wall (``faces[i]`` below ``faces[j]``).
 
@@ -194,7 +217,7 @@ def pair_faces(faces, free, interior, *, columns=None, ceiling_seen=None, sensor
     []
     """
     s = settings
-    faces = snap_door_leaves(faces, settings=s)
+    faces = snap_door_leaves(drop_repeated_faces(faces, settings=s), settings=s)
     pairs = candidate_pairs(faces, free if ceiling_seen is None else ceiling_seen, settings=s, whole_cells=True)
     # a station of unknown position (nan) may have stood outside
     inside_only = (sensors is not None and len(sensors) > 0 and bool(np.isfinite(sensors).all())

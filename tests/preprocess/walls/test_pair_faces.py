@@ -232,3 +232,17 @@ def test_with_a_station_on_each_side_the_face_behind_is_the_walls_other_face():
     stations = np.array([[2.0, 4.0, 1.5], [6.0, 4.0, 1.5]])
     (wall,) = pair_faces(faces, free, inside, ceiling_seen=ceiling, sensors=stations)
     assert not wall.width_assumed and wall.width == pytest.approx(0.09)
+
+
+def test_a_short_repeat_of_a_walls_face_on_its_line_is_no_second_wall():
+    # a partition's two faces 8 cm apart, and a 1 m piece found again on the line of one of them: the face it
+    # repeats lies between it and the other face, so it has no partner and stood as a wall 0.12 m thick
+    from scan2bim.walls.find_wall_planes import Face
+    from scan2bim.walls.plan_raster import Raster
+    inside = Raster(0.0, 0.0, 0.1, np.ones((100, 100), dtype=bool))
+    ceiling = Raster(0.0, 0.0, 0.05, np.zeros((200, 200), dtype=bool))
+    one = Face(0, 0.0, 4.0, 1.0, 4.0, 1.0, 2.6, 1.0, 1.0, 150)
+    other = Face(0, 0.0, 4.08, 1.2, 3.8, 1.0, 2.6, 1.0, 1.0, 130)
+    repeat = Face(0, 0.0, 4.081, 1.15, 2.2, 1.0, 2.6, 1.0, 0.55, 9)
+    (wall,) = pair_faces([one, other, repeat], ceiling, inside, ceiling_seen=ceiling)
+    assert not wall.width_assumed and wall.width == pytest.approx(0.08)
