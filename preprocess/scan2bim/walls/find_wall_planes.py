@@ -235,7 +235,7 @@ def _over_doorways(faces, lintels, s):
             if not len(at) or at[0] < s.coverage_step:
                 continue
             lo, hi = sorted((edge, edge + sign * float(at[0])))
-            if _bridged(lo, hi, on_line, s):
+            if lintel_bridges(lo, hi, on_line, settings=s):
                 ends[end] = edge + sign * float(at[0])
         if ends:
             log.debug("face at offset %.3f runs on over a doorway to %s", f.offset, ends)
@@ -509,8 +509,10 @@ class _Lintels:
         return np.sort(tt[np.abs(dd - centre - slope * (tt - at)) <= band])
 
 
-def _bridged(t0, t1, lintel_t, s):
-    """Whether the columns ``lintel_t`` (sorted) cover ``min_top_coverage`` of the gap ``t0..t1``."""
+def lintel_bridges(t0, t1, lintel_t, *, settings):
+    """Whether the columns ``lintel_t`` (sorted positions along a line, reaching the ceiling: a door's lintel)
+    cover ``min_top_coverage`` of the gap ``t0..t1`` on it."""
+    s = settings
     nb = max(int(np.ceil((t1 - t0) / s.coverage_step)), 1)
     inside = lintel_t[np.searchsorted(lintel_t, t0):np.searchsorted(lintel_t, t1)]
     if not len(inside):
@@ -536,7 +538,7 @@ def _past_doors(runs, t, lintel_t, s):
             if not (0 <= j < len(runs)) or not long_[j]:
                 continue
             g0, g1 = (span[j][1], span[i][0]) if j < i else (span[i][1], span[j][0])
-            if g1 - g0 <= s.max_door_gap and _bridged(g0, g1, lintel_t, s):
+            if g1 - g0 <= s.max_door_gap and lintel_bridges(g0, g1, lintel_t, settings=s):
                 groups[j].append(r)
                 groups[i] = []
                 break

@@ -279,12 +279,8 @@ def _seen_from_one_side(a, b, sensors, s):
         return False
     xy = np.asarray(sensors, dtype=np.float64)[:, :2]
     lo, hi = sorted((a, b), key=lambda f: f.offset)
-
-    def line(f):   # the face's own offset at each station's place along it
-        return f.offset + f.slope * (xy @ f.along - f.slope_at)
-
-    d = xy @ lo.normal
-    return bool(np.all(d < line(lo) - s.face_band) or np.all(d > line(hi) + s.face_band))
+    d, t = xy @ lo.normal, xy @ lo.along       # each face's own line, where each station stands along it
+    return bool(np.all(d < lo.offset_at(t) - s.face_band) or np.all(d > hi.offset_at(t) + s.face_band))
 
 
 def _in_front_of_exterior(i, j, faces, interior, s, *, inside_only=False):

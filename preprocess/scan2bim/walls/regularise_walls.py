@@ -16,7 +16,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from .find_wall_planes import _bridged
+from .find_wall_planes import lintel_bridges
 from .settings import WallSettings
 from .wall_line import WallLine
 
@@ -187,7 +187,7 @@ def _over_a_doorway(w, t_from, t_to, lintels, s):
         return False
     lo, hi = sorted((t_from, t_to))
     on = np.abs(lintels @ w.normal - w.offset_at(lintels @ w.along)) <= w.width / 2 + s.face_band
-    return _bridged(lo, hi, np.sort(lintels[on] @ w.along), s)
+    return lintel_bridges(lo, hi, np.sort(lintels[on] @ w.along), settings=s)
 
 
 def _end_moves(walls, s, lintels=None):

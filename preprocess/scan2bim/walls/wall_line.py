@@ -8,7 +8,8 @@ class PlanLine:
     """Directions of a line in plan given by ``angle`` (of its normal), ``offset`` and ``t0``/``t1`` along it.
 
     Shared by the faces and the walls being built, which both live in this frame:
-    a point is ``offset * normal + t * along``.
+    a point is ``offset * normal + t * along``. Both also carry how their faces' own line turns off the
+    direction (``slope``, about ``slope_at``).
     """
 
     @property
@@ -22,6 +23,15 @@ class PlanLine:
     @property
     def length(self):
         return self.t1 - self.t0
+
+    def offset_at(self, t, offset=None):
+        """The offset (``offset``, else the line's own) carried to ``t`` along the faces' own line, which turns
+        ``slope`` off the direction about ``slope_at``.
+
+        >>> WallLine(0, 0.0, 1.0, 0.0, 2.0, 0.1, slope=0.01, slope_at=1.0).offset_at(3.0)
+        1.02
+        """
+        return (self.offset if offset is None else offset) + self.slope * (t - self.slope_at)
 
 
 @dataclass(frozen=True)
@@ -71,14 +81,6 @@ class WallLine(PlanLine):
     @property
     def end(self):
         return self.point(self.t1)
-
-    def offset_at(self, t, offset=None):
-        """The offset (``offset``, else the centre-line's) carried along the faces' own line to ``t``.
-
-        >>> WallLine(0, 0.0, 1.0, 0.0, 2.0, 0.1, slope=0.01, slope_at=1.0).offset_at(3.0)
-        1.02
-        """
-        return (self.offset if offset is None else offset) + self.slope * (t - self.slope_at)
 
     def with_ends(self, t0, t1):
         return replace(self, t0=float(t0), t1=float(t1))
