@@ -178,7 +178,7 @@ def find_wall_planes(columns, *, ceiling, settings=WallSettings()):
     directions = dominant_directions(angle[flat], settings=s, min_mass=2 * min_cells)
     if not directions:
         return WallFaces((), ())
-    lintels = _Lintels(tall)        # sorted once per direction for all the passes below
+    lintels = Lintels(tall)        # sorted once per direction for all the passes below
     lines = _FaceLines(tall.xy, s)  # the cells sorted along each face angle, once for the three fits below
     faces = _faces_of(tall, angle, flat, directions, min_cells, lintels, s)
     extra = directions_off_faces(tall.xy, faces, directions, settings=s, min_mass=2 * min_cells, lines=lines)
@@ -486,8 +486,9 @@ def _faces_along(cols, sel, k, theta, min_cells, lintels, s):
     return out
 
 
-class _Lintels:
-    """The columns that reach the ceiling, sorted by their offset across each direction (once per direction)."""
+class Lintels:
+    """The columns that reach the ceiling (a door's lintel among them), sorted by their offset across each
+    direction (once per direction)."""
 
     def __init__(self, cols):
         self.xy = cols.xy[np.flatnonzero(cols.reach)]

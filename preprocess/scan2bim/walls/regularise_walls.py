@@ -16,7 +16,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from .find_wall_planes import lintel_bridges
+from .find_wall_planes import Lintels, lintel_bridges
 from .settings import WallSettings
 from .wall_line import WallLine
 
@@ -180,14 +180,16 @@ def drop_duplicates(walls, *, settings=WallSettings()):
 
 
 def _over_a_doorway(w, t_from, t_to, lintels, s):
-    """Whether the columns ``lintels`` (plan points reaching the ceiling) on wall ``w``'s line, within its
-    half width and ``face_band``, cover ``min_top_coverage`` of the stretch from ``t_from`` to ``t_to``: the
-    wall runs on there above a doorway (its lintel), though no face of it was found beside the door."""
-    if lintels is None or not len(lintels):
+    """Whether the columns reaching the ceiling (``lintels``, a :class:`~.find_wall_planes.Lintels`) on wall
+    ``w``'s line, within its half width and ``face_band``, cover ``min_top_coverage`` of the stretch from
+    ``t_from`` to ``t_to``: the wall runs on there above a doorway (its lintel), though no face of it was found
+    beside the door."""
+    if lintels is None:
         return False
     lo, hi = sorted((t_from, t_to))
-    on = np.abs(lintels @ w.normal - w.offset_at(lintels @ w.along)) <= w.width / 2 + s.face_band
-    return lintel_bridges(lo, hi, np.sort(lintels[on] @ w.along), settings=s)
+    reach = max(abs(lo - w.slope_at), abs(hi - w.slope_at))
+    on_line = lintels.on(w.angle, w.offset, w.width / 2 + s.face_band, w.slope, w.slope_at, reach)
+    return lintel_bridges(lo, hi, on_line, settings=s)
 
 
 def _end_moves(walls, s, lintels=None):
@@ -231,7 +233,8 @@ def _end_moves(walls, s, lintels=None):
 
 def snap_junctions(walls, *, settings=WallSettings(), lintels=None):
     """Move every wall end near another wall's centre-line onto the intersection of the two (farther where
-    ``lintels``, the plan points of columns reaching the ceiling, show the wall running on over a doorway).
+    ``lintels``, the columns reaching the ceiling as a :class:`~.find_wall_planes.Lintels`, show the wall
+    running on over a doorway).
 
     >>> a = WallLine(0, 0.0, 0.0, 0.2, 3.8, 0.2)            # x = 0, y from 0.2 to 3.8
     >>> b = WallLine(1, np.pi / 2, 4.0, -3.9, -0.1, 0.2)     # y = 4, x from 0.1 to 3.9
@@ -337,8 +340,7 @@ def regularise_walls(walls, *, interior=None, columns=None, settings=WallSetting
     s = settings
     walls = merge_collinear(walls, interior=interior, settings=s)
     walls = drop_duplicates(walls, settings=s)
-    lintels = None if columns is None else columns.xy[columns.reach]
-    walls = snap_junctions(walls, settings=s, lintels=lintels)
+    walls = snap_junctions(walls, settings=s, lintels=None if columns is None else Lintels(columns))
     walls = close_outline(walls, interior=interior, settings=s)
     walls = merge_collinear(walls, settings=replace(s, merge_gap=0.0))
     walls = [w for w in walls if w.length >= s.min_wall_length]

@@ -119,9 +119,13 @@ def test_pieces_of_a_wall_whose_faces_run_off_their_direction_merge_where_their_
 def test_a_wall_stopping_at_a_doorway_reaches_the_wall_beyond_where_its_lintel_runs_on(over_the_door, joined):
     # a partition along y = 0 seen up to x = -0.9: a door and a 0.3 m piece that an open leaf hid lie between
     # it and the wall at x = 0; the columns under the ceiling on its line (the lintel) show it runs on
+    from scan2bim.walls.clean_storey import Columns
+    from scan2bim.walls.find_wall_planes import Lintels
     from scan2bim.walls.regularise_walls import snap_junctions
     partition = WallLine(0, np.pi / 2, 0.0, 0.9, 6.0, 0.14, support=5.1)       # t = -x: x from -0.9 to -6
     cross = WallLine(1, 0.0, 0.0, -3.0, 3.0, 0.1, support=6.0)                 # x = 0, y from -3 to 3
-    lintel = np.c_[-np.arange(0.05, 0.9, 0.05), np.full(17, 0.06)] if over_the_door else np.zeros((0, 2))
+    xy = np.c_[-np.arange(0.05, 0.9, 0.05), np.full(17, 0.06)] if over_the_door else np.zeros((0, 2))
+    n = len(xy)
+    lintel = Lintels(Columns(xy, np.full(n, 20), np.zeros(n), np.full(n, 2.6), np.full(n, 40), np.ones(n, bool)))
     out = snap_junctions([partition, cross], lintels=lintel)
     assert np.allclose(out[0].start, (0.0, 0.0)) == joined
