@@ -10,11 +10,12 @@ across the wall, refined by the median of the points near it); a side with
 too few points, or without a bin ``face_contrast`` times denser than the
 median one, or whose plane covers less than ``face_cover`` of the wall's length
 (a closed door leaf, a cabinet's front), keeps its nominal face. A wall drawn
-along its direction may run a fraction of a degree off its scanned faces: where
-both faces' lines (:func:`_slope`) turn alike, the frame turns with them; where
-one face alone was seen (an exterior wall scanned from inside), it turns with
-that face when the face would otherwise leave its band (``face_inside``) at the
-wall's ends.
+along its direction may run a fraction of a degree off its scanned faces, and
+a long one may leave every flat band: a face whose points no band holds over
+``face_cover`` of the wall is followed along its line (:func:`_slope`). Where
+both faces' lines turn alike, the frame turns with them; where one face alone
+was seen (an exterior wall scanned from inside), it turns with that face when
+the face would otherwise leave its band (``face_inside``) at the wall's ends.
 
 >>> import numpy as np
 >>> from scan2bim.handoff.model import Wall
@@ -51,11 +52,22 @@ def _face(n, u, length, nominal, side, settings):
         return nominal, None                # no plane stands out (an exterior face seen only through openings)
     mode = (edges[best] + edges[best + 1]) / 2.0
     close = np.abs(pick - mode) <= 2.0 * settings.face_bin
-    # the cells along it holding a point (u >= 0: truncation is the floor; counted without sorting)
-    covered = np.count_nonzero(np.bincount((along[close] / settings.cell).astype(np.int64))) * settings.cell
-    if covered < settings.face_cover * length:
-        return nominal, None                # a plane over a short stretch: a door leaf or a cabinet, not the face
-    return float(np.median(pick[close])), (pick, along)
+    if _covered(along[close], settings) >= settings.face_cover * length:
+        return float(np.median(pick[close])), (pick, along)
+    # a face a fraction of a degree off the wall's line leaves any flat band part-way along: follow its line
+    line = _slope(pick, along, length, mode, settings)
+    if line is not None:
+        slope, offset = line
+        close = np.abs(pick - offset - slope * (along - length / 2.0)) <= 2.0 * settings.face_bin
+        if _covered(along[close], settings) >= settings.face_cover * length:
+            return offset, (pick, along)
+    return nominal, None                    # a plane over a short stretch: a door leaf or a cabinet, not the face
+
+
+def _covered(along, settings):
+    """The length (m) of the cells along a wall that hold one of the points at ``along`` (u >= 0: truncation is
+    the floor; counted without sorting)."""
+    return np.count_nonzero(np.bincount((along / settings.cell).astype(np.int64))) * settings.cell
 
 
 def _slope(n, u, length, offset, settings):

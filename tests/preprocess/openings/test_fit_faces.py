@@ -51,6 +51,15 @@ def test_a_lone_face_that_would_leave_its_band_at_the_walls_ends_turns_the_frame
     assert fitted.tilt == pytest.approx(turn, abs=0.0005) and fitted.half == pytest.approx(0.15, abs=0.003)
 
 
+def test_a_lone_face_too_far_off_for_any_flat_band_to_hold_half_of_it_still_turns_the_frame():
+    # nonmanhattan 13: an 8.6 m exterior wall whose face runs 0.66 degrees off it, 5 cm out of line at its
+    # ends; no band 4 cm wide across the wall holds half its length, yet its line is plain
+    turn = np.tan(np.radians(0.66))
+    near, frame = _one_face(8.6, turn)
+    fitted = fit_faces(near, frame, settings=OpeningSettings())
+    assert fitted.tilt == pytest.approx(turn, abs=0.0005) and fitted.half == pytest.approx(0.15, abs=0.003)
+
+
 def test_a_lone_face_staying_within_its_band_leaves_the_frame_straight():
     near, frame = _one_face(2.0, np.tan(np.radians(0.54)))       # 0.9 cm out at its ends
     assert fit_faces(near, frame, settings=OpeningSettings()).tilt == 0.0
