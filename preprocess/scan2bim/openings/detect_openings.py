@@ -35,7 +35,7 @@ from shapely.geometry import LineString
 
 from ..handoff.model import DOOR, EDGE_OUTWARD, Opening
 from .classify_holes import classify_hole
-from .door_swing import door_swing
+from .door_swing import door_swing, leaf_foot
 from .find_closed_doors import find_closed_doors
 from .find_hidden_doors import find_hidden_doors
 from .find_hidden_faces import find_hidden_faces
@@ -248,18 +248,39 @@ def _fit_near(cells, frame, settings):
     return fit, WallPoints(u[near], n_wide[keep], v[near], rows[near])
 
 
-def _leaf_jamb(near, frame, m, settings):
-    """``m`` (an open door's :class:`Measured` without a leaf beside it) and its swing, or, when a leaf stands
-    at the jamb where a face stopped short of the cells rays crossed or nothing hid (``m.shadowed``), the door
-    with that jamb and the leaf's swing: the face stopped at the leaf's shadow."""
+def _leaf_jamb(near, frame, m, swing, settings):
+    """``m`` (an open door's :class:`Measured`) with its hinge jamb where its leaf stands, and its swing.
+
+    An open leaf hides the face beside its hinge from a station on the opening's side of it, so the face's
+    edge there may lie beyond the jamb by the leaf's shadow. Where a face stopped at least ``shadow_edge``
+    short of the cells rays crossed or nothing hid (``m.shadowed``) and no leaf stands beside the measured
+    edges (``swing`` ``None``), a leaf found beside the shadowed ones pins the jamb there. Where a leaf stands
+    beside the measured edges and the face's edge lies ``shadow_edge`` or more beyond the leaf's foot
+    (:func:`.door_swing.leaf_foot`), the jamb is the foot, or the shadowed edge where that lies farther out:
+    the opening reaches at least that far. (Nearer than that, the face's edge stands: the leaf's foot lies
+    within a leaf's thickness of the jamb, on either side, as either of its faces was seen.)"""
     edges = dict(zip(("u0", "u1"), (m.u0, m.u1)))
-    edges.update(m.shadowed)
-    swing = door_swing(near, frame, edges["u0"], edges["u1"], settings=settings)
+    shadowed = dict(m.shadowed)
     if swing is None:
-        return m, None
-    hinge = "u0" if swing.hinge == "start" else "u1"
-    # the leaf pins its hinge jamb; a jamb moved on the other side stays unseen
-    unseen = m.unseen + tuple(k for k, _ in m.shadowed if k != hinge)
+        if not shadowed:
+            return m, None
+        edges.update(shadowed)
+        swing = door_swing(near, frame, edges["u0"], edges["u1"], settings=settings)
+        if swing is None:
+            return m, None
+        hinge = "u0" if swing.hinge == "start" else "u1"
+        # the leaf pins its hinge jamb; a jamb moved on the other side stays unseen
+        unseen = m.unseen + tuple(k for k in shadowed if k != hinge)
+    else:
+        hinge = "u0" if swing.hinge == "start" else "u1"
+        out = 1.0 if hinge == "u1" else -1.0             # out of the opening, along the wall
+        edge = edges[hinge]
+        foot = leaf_foot(near, frame, swing, tuple(sorted((edge, edge - out * settings.leaf_box))), m.u1 - m.u0,
+                         settings=settings)
+        if foot is None or (edge - foot) * out < settings.shadow_edge:
+            return m, swing
+        edges[hinge] = max(foot, shadowed.get(hinge, foot), key=lambda u: u * out)
+        unseen = m.unseen
     log.info("wall %s: door at %.2f-%.2f m: its leaf stands at %.2f m, where the face's shadow ends",
              frame.wall_id, edges["u0"], edges["u1"], edges[hinge])
     return replace(m, u0=edges["u0"], u1=edges["u1"], unseen=unseen), swing
@@ -343,8 +364,8 @@ def _wall_openings(evidence, crossing, walls, settings):
                      "out", frame.wall_id, m.u0, m.u1)
             continue
         swing = door_swing(near, frame, m.u0, m.u1, settings=settings) if state == "open" else None
-        if state == "open" and swing is None and m.shadowed:
-            m, swing = _leaf_jamb(near, frame, m, settings)
+        if state == "open" and (m.shadowed or swing is not None):
+            m, swing = _leaf_jamb(near, frame, m, swing, settings)
         m = _nearer_faces(m, kind, swing)
         found.append(_Found(frame, kind, state, m.u0, m.u1, m.v0, m.v1, hole.rays, swing,
                             m.unseen, m.limits))

@@ -21,6 +21,13 @@ Swing(hinge='end', side='right')
 True
 >>> door_swing(leaf, frame, -0.5, 2.0, settings=OpeningSettings()) is None      # 2.5 m: no single leaf
 True
+
+:func:`leaf_foot` says where along the wall a leaf seen along its length
+stands on the face: its hinge jamb, where the leaf's shadow may have hidden
+the face beside it.
+
+>>> round(leaf_foot(leaf, frame, Swing("end", "right"), (1.9, 2.1), 1.1, settings=OpeningSettings()), 3)
+2.0
 """
 import numpy as np
 
@@ -47,3 +54,39 @@ def door_swing(near, frame, u0, u1, *, settings):
             if count > best_count:
                 best, best_count = Swing(hinge, side), count
     return best if best_count >= settings.min_leaf_points else None
+
+
+def leaf_foot(near, frame, swing, around, width, *, settings):
+    """Where (m along the wall) the open leaf of ``swing`` meets the wall's face, or ``None``.
+
+    The leaf's points in front of the face, beside the hinge (within ``around`` widened by ``leaf_box``), are
+    taken in slices ``cell`` deep; a slice whose points lie within ``cell`` of each other along the wall is the
+    leaf's (a table's or a cabinet's front, parallel to the wall, spreads along it). The line through the
+    slices' middles, at the face, is the foot. ``None`` where the slices span less than ``leaf_span`` out from
+    the face (a leaf's edge alone shows no line), or do not lie on one line."""
+    sign = 1.0 if swing.side == "left" else -1.0
+    depth = sign * near.n - frame.half
+    lo, hi = around
+    sel = ((near.u >= lo - settings.leaf_box) & (near.u <= hi + settings.leaf_box)
+           & (near.v >= settings.leaf_low) & (near.v <= settings.leaf_high)
+           & (depth >= settings.face_outside) & (depth <= settings.leaf_reach * width))
+    if np.count_nonzero(sel) < settings.min_leaf_points:
+        return None
+    u, depth, c = near.u[sel], depth[sel], settings.cell
+    k = np.floor(depth / c).astype(np.int64)
+    order = np.lexsort((u, k))                  # by slice, then along the wall
+    k, u = k[order], u[order]
+    starts = np.flatnonzero(np.r_[True, k[1:] != k[:-1]])
+    counts = np.diff(np.r_[starts, len(k)])
+    # each slice's middle 80 % of its points along the wall (a few stray points do not widen it)
+    first, last = starts + counts // 10, starts + counts - 1 - counts // 10
+    thin = (counts >= settings.min_edge_points) & (u[last] - u[first] <= c)
+    if np.count_nonzero(thin) < 2:
+        return None
+    middles, at = (u[first] + u[last])[thin] / 2.0, (k[starts][thin] + 0.5) * c
+    if np.ptp(at) < settings.leaf_span:
+        return None
+    slope, foot = np.polyfit(at, middles, 1)
+    if np.max(np.abs(middles - foot - slope * at)) > c:
+        return None
+    return float(foot)

@@ -145,7 +145,8 @@ class OpeningSettings:
                                        "hole (rows hidden by furniture end farther out).", low=0.5, high=1.0)
     shadow_edge: float = setting(0.1, "An open door without a leaf beside it, whose face stops this far (m) or "
                                  "more outside its cells that rays crossed or nothing hid: a leaf standing where "
-                                 "those cells begin is its hinge jamb (the face stopped at the leaf's shadow); a "
+                                 "those cells begin is its hinge jamb (the face stopped at the leaf's shadow), as is "
+                                 "the foot of a leaf whose face stops this far beyond it; a "
                                  "window's sill or head as far from them in a shadow is unseen (shadow_share); "
                                  "where the two faces' edges lie this far (and two cells) apart, the one nearer "
                                  "the opening is the edge.",
@@ -212,6 +213,9 @@ class OpeningSettings:
                               "face (frames and casings are nearer).", low=0.0, high=0.5)
     leaf_reach: float = setting(0.8, "... up to this share of the door's width in front of the face.",
                                 low=0.1, high=1.0)
+    leaf_span: float = setting(0.2, "An open leaf whose points span this far (m) or more out from the face shows "
+                               "its line, and where it stands on the face: its hinge jamb, where its shadow hid "
+                               "the face beside it.", low=0.02, high=2.0)
     # find_hidden_faces
     hidden_min_width: float = setting(0.6, "A patch of wall face no station saw (a shadow without rays) at least this "
                                       "wide (m) and hidden_min_height high may hide a window or door: run warns "

@@ -306,12 +306,42 @@ def test_an_open_leaf_standing_where_the_seen_cells_begin_is_the_hinge_jamb_the_
     # the face stopped 0.25 m short of the hinge (the leaf's shadow), the seen cells begin at the jamb
     short = Measured(1.75, 2.9, 0.0, 2.1, 1, shadowed=(("u0", 2.0),))
     assert door_swing(leaf, frame, short.u0, short.u1, settings=SETTINGS) is None    # no leaf beside 1.75 m
-    door, swing = _leaf_jamb(leaf, frame, short, SETTINGS)
+    door, swing = _leaf_jamb(leaf, frame, short, None, SETTINGS)
     assert (door.u0, door.u1) == (2.0, 2.9) and door.unseen == ()
     assert swing is not None and (swing.hinge, swing.side) == ("start", "left")
     # no leaf there: the face's edge stands, nothing is claimed
     nothing = WallPoints(np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0, dtype=np.int64))
-    assert _leaf_jamb(nothing, frame, short, SETTINGS) == (short, None)
+    assert _leaf_jamb(nothing, frame, short, None, SETTINGS) == (short, None)
+
+
+def _door_beside_its_leaf(sensor, hinge=2.9):
+    """The openings a station at ``sensor`` finds in an exterior wall seen from inside, with a doorway from
+    2.0 m to ``hinge`` whose leaf stands open square to the wall at its hinge, on the station's side."""
+    doorway = (2.0, hinge, 2.1)
+    rects = [(1, HALF, (0.0, doorway[0]), (0.0, HEIGHT)), (1, HALF, (doorway[1], 5.0), (0.0, HEIGHT)),
+             (1, HALF, doorway[:2], (doorway[2], HEIGHT)),
+             (0, hinge, (HALF + 0.02, HALF + 0.87), (0.0, 2.05)),                 # the leaf
+             (2, 0.0, (-20.0, 25.0), (-40.0, -HALF)),                            # the ground outside
+             (2, 0.0, (0.0, 5.0), (HALF, 7.0)), (2, HEIGHT, (0.0, 5.0), (HALF, 7.0))]
+    points = cast_rays(sensor, rects, step_deg=0.25, azimuths=(-175, -5), elevations=(-75, 75))
+    return detect_openings(points, [host_wall(exterior=True)], STOREY, station=np.zeros(len(points), dtype=np.int32),
+                           sensors=sensor[None], settings=SETTINGS)
+
+
+def test_a_face_resuming_a_little_past_the_leaf_it_hid_behind_puts_the_hinge_jamb_at_the_leaf():
+    # nonmanhattan 12's entrance door: the station stands on the opening's side of the leaf, which hides the
+    # face for 0.11 m beyond the hinge (near enough for the leaf to be found beside the face's edge); the
+    # door came out 0.11 m too wide
+    _, (door,) = _door_beside_its_leaf(np.array([2.64, 3.0, 1.5]))
+    assert door.swing is not None and door.swing.hinge == "end"
+    assert abs(door.width - 0.9) <= 0.03 and abs(door.position[0] - 2.45) <= 0.02
+
+
+def test_a_station_beyond_the_leaf_sees_the_face_up_to_the_hinge_jamb_and_keeps_it():
+    # beyond the leaf, the station sees the face to the jamb and no ray through the doorway beside the leaf
+    _, (door,) = _door_beside_its_leaf(np.array([3.2, 3.0, 1.5]))
+    assert door.swing is not None and door.swing.hinge == "end"
+    assert abs(door.width - 0.9) <= 0.03 and abs(door.position[0] - 2.45) <= 0.02
 
 
 def test_a_doorway_whose_foot_no_ray_reached_stands_on_the_floor_unless_wall_shows_under_it():
