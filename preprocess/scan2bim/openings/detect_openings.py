@@ -342,7 +342,8 @@ def _wall_openings(evidence, crossing, walls, settings):
     found = []
     for hole in holes + closed:
         m = (measure_opening(near, frame, hole, crossing, settings=settings, rasters=rasters) if hole.kind == THROUGH
-             else Measured(hole.u0, hole.u1, hole.v0, hole.v1, 1))
+             else Measured(hole.u0, hole.u1, hole.v0, hole.v1, 1, unseen=hole.unseen,
+                           limits=tuple((k, b) for k, b in zip(("u0", "u1"), hole.bound or ()) if k in hole.unseen)))
         if hole.kind == THROUGH:
             m = _on_the_floor(faces, m, frame, settings)
         what = classify_hole(hole, m, settings=settings)
@@ -625,7 +626,11 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
         for f in openings:
             position = frame.plan_point((f.u0 + f.u1) / 2.0)
             unseen, confidence = _unseen_edges(f)
-            if unseen:
+            if unseen and f.state == "closed":
+                log.warning("wall %s: no station saw the %s edge of the closed door at %.2f-%.2f m along it; its "
+                            "size is where its leaf's points stopped (it may be larger there%s): check it on site",
+                            frame.wall_id, " and ".join(unseen), f.u0, f.u1, _reach(f))
+            elif unseen:
                 log.warning("wall %s: no station saw the %s edge of the %s at %.2f-%.2f m along it; its size "
                             "is where the rays through it stopped, and at least %.2f by %.2f m (it may be larger "
                             "there%s): check it on site", frame.wall_id, " and ".join(unseen), f.kind, f.u0, f.u1,

@@ -151,8 +151,26 @@ def _one_side(u, v, depth, frame, settings):
             else:
                 seen = False
             jambs.append(seen)
-        out.append(((edges[0], edges[1], 0.0, edges[2], share), tuple(jambs[:2]), tuple(stretches)))
+        hidden = tuple(None if jambs[k] else _hidden_jamb(face, recess, sl, k, frame, settings) for k in (0, 1))
+        out.append(((edges[0], edges[1], 0.0, edges[2], share), tuple(jambs[:2]), tuple(stretches), hidden))
     return out
+
+
+def _hidden_jamb(face, recess, sl, k, frame, settings):
+    """Where the face resumes beyond jamb ``k`` (0 the start, 1 the end) of the patch ``sl``, when nothing was
+    seen in the band ``recess_bound`` wide beyond it (a shadow: a bookcase in front of the wall hid the jamb
+    and the leaf's edge; the door may reach that far); ``None`` where something was seen there."""
+    band = max(1, int(math.ceil(settings.recess_bound / settings.cell)))
+    i0, i1, rows = sl[0].start, sl[0].stop, slice(sl[1].start, sl[1].stop)
+    beyond = np.s_[max(i0 - band, 0):i0, rows] if k == 0 else np.s_[i1:i1 + band, rows]
+    if face[beyond].any() or recess[beyond].any():
+        return None
+    columns = np.flatnonzero(face[:, rows].any(axis=1))
+    if k == 0:
+        before = columns[columns < i0]
+        return float(before[-1] + 1) * settings.cell if before.size else 0.0
+    after = columns[columns >= i1]
+    return float(after[0]) * settings.cell if after.size else frame.length
 
 
 def _merge_sides(a, b):
@@ -165,8 +183,8 @@ def _merge_sides(a, b):
     spacing. Of two leaves' edges the outermost is taken (the hidden part of a leaf is never seen, the rest
     always is). The head and share are averaged.
     """
-    (ra, ja, sa), (rb, jb, sb) = a, b
-    jambs, stretches = [], []
+    (ra, ja, sa, ha), (rb, jb, sb, hb) = a, b
+    jambs, stretches, hidden = [], [], []
     for k, outer in ((0, min), (1, max)):
         if ja[k] != jb[k]:
             jambs.append(ra[k] if ja[k] else rb[k])
@@ -177,8 +195,11 @@ def _merge_sides(a, b):
         else:
             jambs.append(outer(ra[k], rb[k]))
             stretches.append((jambs[-1], jambs[-1]))
+        # hidden from both sides: it reaches no farther than the nearer face beyond it
+        both = None not in (ha[k], hb[k])
+        hidden.append((max if k == 0 else min)(ha[k], hb[k]) if both else None)
     rect = (jambs[0], jambs[1], 0.0, (ra[3] + rb[3]) / 2.0, (ra[4] + rb[4]) / 2.0)
-    return rect, (ja[0] or jb[0], ja[1] or jb[1]), tuple(stretches)
+    return rect, (ja[0] or jb[0], ja[1] or jb[1]), tuple(stretches), tuple(hidden)
 
 
 def find_closed_doors(near, side, frame, *, settings):
@@ -194,7 +215,9 @@ def find_closed_doors(near, side, frame, *, settings):
     frame : WallFrame
 
     The holes' rectangles are the doors' clear openings (no further measuring
-    needed). A wall without points gives none.
+    needed). A jamb hidden from every side that saw the door (nothing seen in the band beyond it) is named in
+    the hole's ``unseen``, and its ``bound`` holds where the face resumes beyond it. A wall without points
+    gives none.
     """
     found = []
     for sign in (1.0, -1.0):
@@ -209,4 +232,7 @@ def find_closed_doors(near, side, frame, *, settings):
             merged[-1] = _merge_sides(merged[-1], f)
         else:
             merged.append(f)
-    return tuple(Hole(RECESS, u0, u1, v0, v1, 0, share) for (u0, u1, v0, v1, share), _, _ in merged)
+    return tuple(Hole(RECESS, u0, u1, v0, v1, 0, share,
+                      unseen=tuple(key for key, limit in zip(("u0", "u1"), hidden) if limit is not None),
+                      bound=(u0 if hidden[0] is None else hidden[0], u1 if hidden[1] is None else hidden[1], v0, v1))
+                 for (u0, u1, v0, v1, share), _, _, hidden in merged)

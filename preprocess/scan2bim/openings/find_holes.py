@@ -63,6 +63,8 @@ class Hole:
     #: (u0, u1, v0, v1) where the wall's faces resume beyond ``visible`` (median over its middle rows and
     #: columns): how far it could reach where no face shows its edge
     bound: tuple = None
+    #: a recess's jambs (``"u0"``, ``"u1"``) a shadow hid from every side that saw it: it may reach up to ``bound``
+    unseen: tuple = ()
 
     def search(self):
         """The rectangle inside which the opening's edges are looked for: the seed, or the hole."""

@@ -2,6 +2,7 @@
 from dataclasses import replace
 
 import numpy as np
+import pytest
 
 from scan2bim.levels.detect_levels import Storey
 from scan2bim.openings.detect_openings import detect_openings
@@ -154,3 +155,22 @@ def test_a_closed_door_whose_face_was_scanned_in_columns_4_cm_apart_has_its_jamb
         errors += [d.position[0] - d.width / 2.0 - DOOR[0], d.position[0] + d.width / 2.0 - DOOR[1]]
     errors = np.abs(errors)
     assert errors.max() <= 0.021 and errors.mean() <= 0.012
+
+
+def test_a_closed_door_whose_jamb_a_bookcase_hid_says_so_and_how_far_it_may_reach():
+    # office 9: a tall bookcase hides the wall from 1.2 to 2.3 m along it, and the first 0.3 m of a 0.9 m leaf
+    rng = np.random.default_rng(14)
+    shadow = (1.2, 2.3, 0.0, 2.5)
+    windows, doors = _detect([face_grid(1, [DOOR], rng=rng, hidden=[shadow]), _leaf(0.07, rng, (2.3, 2.9, 0.0, 2.1))],
+                             [0, 0])
+    (d,) = doors
+    assert windows == () and d.state == "closed"
+    assert d.unseen_edges == ("start",) and abs(d.width - 0.6) <= 0.03
+    assert dict(d.unseen_reach)["start"] == pytest.approx(1.1, abs=0.05)   # back to where the face resumes
+
+
+def test_a_closed_door_with_the_face_seen_beyond_both_jambs_has_no_unseen_edge():
+    rng = np.random.default_rng(15)
+    windows, doors = _detect([face_grid(1, [DOOR], rng=rng), _leaf(0.07, rng)], [0, 0])
+    (d,) = doors
+    assert d.unseen_edges == () and abs(d.width - 0.9) <= 0.03
