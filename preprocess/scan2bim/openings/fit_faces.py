@@ -10,12 +10,12 @@ across the wall, refined by the median of the points near it); a side with
 too few points, or without a bin ``face_contrast`` times denser than the
 median one, or whose plane covers less than ``face_cover`` of the wall's length
 (a closed door leaf, a cabinet's front), keeps its nominal face. A wall drawn
-along its direction may run a fraction of a degree off its scanned faces, and
-a long one may leave every flat band: a face whose points no band holds over
-``face_cover`` of the wall is followed along its line (:func:`_slope`). Where
-both faces' lines turn alike, the frame turns with them; where one face alone
-was seen (an exterior wall scanned from inside), it turns with that face when
-the face would otherwise leave its band (``face_inside``) at the wall's ends.
+along its direction may run up to ``face_turn`` off its scanned faces, and a
+long one spreads its face over the histogram: a face that shows no flat plane
+is looked for again along its line (:func:`_slope`). Where both faces' lines
+turn alike, the frame turns with them; where one face alone was seen (an
+exterior wall scanned from inside), it turns with that face when the face
+would otherwise leave its band (``face_inside``) at the wall's ends.
 
 >>> import numpy as np
 >>> from scan2bim.handoff.model import Wall
@@ -39,29 +39,39 @@ log = logging.getLogger(__name__)
 
 def _face(n, u, length, nominal, side, settings):
     """The offset of one face (``side`` +1 left, -1 right) from the points' offsets ``n``, or ``nominal``; and
-    the points (``n``, ``u``) within ``face_search`` of ``nominal`` it was found among (``None`` for nominal)."""
+    the points (``n``, ``u``) within ``face_search`` of ``nominal`` it was found among (``None`` for nominal).
+
+    A face turning off the wall's line spreads over the histogram's bins: where no flat plane is found, the
+    offsets are taken along the line through the points (:func:`_slope`) and the plane looked for again;
+    its offset is then the line's at mid-length."""
     lo, hi = sorted((nominal - settings.face_search, nominal + settings.face_search))
     sel = (n >= lo) & (n <= hi) & (n * side > 0)
     pick, along = n[sel], u[sel]
     if len(pick) < settings.min_face_points:
         return nominal, None
+    offset = _plane(pick, along, length, lo, hi, settings)
+    if offset is None:
+        line = _slope(pick, along, length, float(np.median(pick)), settings)
+        if line is not None:
+            level = pick - line[0] * (along - length / 2.0)
+            offset = _plane(level, along, length, lo, hi, settings)
+    return (nominal, None) if offset is None else (offset, (pick, along))
+
+
+def _plane(pick, along, length, lo, hi, settings):
+    """The offset of the densest plane of offsets ``pick`` (at ``along``) in [lo, hi], or ``None`` where no bin
+    stands out ``face_contrast`` times over the median (an exterior face seen only through openings) or the
+    plane covers less than ``face_cover`` of the wall's ``length`` (a door leaf or a cabinet, not the face)."""
     edges = np.arange(lo, hi + settings.face_bin, settings.face_bin)
     counts, edges = np.histogram(pick, bins=edges)
     best = int(np.argmax(counts))
     if counts[best] < settings.face_contrast * max(float(np.median(counts)), 1.0):
-        return nominal, None                # no plane stands out (an exterior face seen only through openings)
+        return None
     mode = (edges[best] + edges[best + 1]) / 2.0
     close = np.abs(pick - mode) <= 2.0 * settings.face_bin
-    if _covered(along[close], settings) >= settings.face_cover * length:
-        return float(np.median(pick[close])), (pick, along)
-    # a face a fraction of a degree off the wall's line leaves any flat band part-way along: follow its line
-    line = _slope(pick, along, length, mode, settings)
-    if line is not None:
-        slope, offset = line
-        close = np.abs(pick - offset - slope * (along - length / 2.0)) <= 2.0 * settings.face_bin
-        if _covered(along[close], settings) >= settings.face_cover * length:
-            return offset, (pick, along)
-    return nominal, None                    # a plane over a short stretch: a door leaf or a cabinet, not the face
+    if _covered(along[close], settings) < settings.face_cover * length:
+        return None
+    return float(np.median(pick[close]))
 
 
 def _covered(along, settings):

@@ -41,8 +41,10 @@ class OpeningSettings:
                                    "near it.", low=1.0, high=100.0)
     face_cover: float = setting(0.5, "... and its points cover at least this share of the wall's length.",
                                 low=0.0, high=1.0)
-    face_turn: float = setting(1.0, "Largest angle (degrees) a wall's scanned faces may turn off its centre-line "
-                               "and be followed (both faces alike, by face_bin or more over half its length).",
+    face_turn: float = setting(2.0, "Largest angle (degrees) a wall's scanned faces may turn off its centre-line "
+                               "and be followed (both faces alike, by face_bin or more over half its length). "
+                               "Walls sharing a direction are drawn along it up to the walls stage's "
+                               "direction_separation off their faces.",
                                low=0.0, high=10.0)
     face_turn_step: float = setting(0.25, "... its line runs through the medians of its points in steps of this "
                                     "(m) along the wall.", low=0.02, high=5.0)

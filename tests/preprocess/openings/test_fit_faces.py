@@ -26,6 +26,14 @@ def test_faces_turning_alike_a_fraction_of_a_degree_off_the_centre_line_turn_the
     assert fitted.tilt == pytest.approx(turn, abs=0.0005) and fitted.half == pytest.approx(0.1, abs=0.002)
 
 
+def test_faces_turning_as_far_as_walls_sharing_a_direction_may_lie_off_it_turn_the_frame():
+    # nonmanhattan 7: a partition drawn along a direction 1.8 degrees off its faces (direction_separation);
+    # left straight, its closed door's leaf lay outside the recess band at one end and was missed
+    turn = np.tan(np.radians(1.8))
+    fitted = fit_faces(_faces(turn, turn), FRAME, settings=OpeningSettings())
+    assert fitted.tilt == pytest.approx(turn, abs=0.0005) and fitted.half == pytest.approx(0.1, abs=0.002)
+
+
 def test_faces_along_the_centre_line_or_turning_apart_leave_it_straight():
     assert fit_faces(_faces(0.0, 0.0), FRAME, settings=OpeningSettings()).tilt == 0.0
     turn = np.tan(np.radians(0.5))
