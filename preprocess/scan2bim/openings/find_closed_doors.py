@@ -18,7 +18,8 @@ when
 
 * it reaches the floor (or no wall face is seen under it: its foot is hidden), is at least ``door_min_height`` high and
   ``door_min_width`` to ``door_max_width`` wide, and recessed cells fill at
-  least ``min_recess_share`` of its rectangle;
+  least ``min_recess_share`` of its rectangle's cells that hold points (a
+  face scanned from afar leaves cells between its points empty);
 * its points lie on one plane (depth inter-quartile range at most
   ``min_recess_spread``);
 * the cells just above its head and beyond its jambs that were seen are
@@ -110,7 +111,10 @@ def _one_side(u, v, depth, frame, settings):
             continue
         if not settings.door_min_width - cell <= u1 - u0 <= settings.door_max_width + cell:
             continue
-        share = float((recess[sl] & (labels[sl] == k)).mean())
+        # of the cells that hold points: a face scanned from afar, its points farther apart than a cell,
+        # leaves cells between them empty
+        seen = (n_face[sl] + n_recess[sl]) > 0
+        share = float((recess[sl] & (labels[sl] == k))[seen].mean()) if seen.any() else 0.0
         if share < settings.min_recess_share or not _bounded(face, recess, sl, settings):
             continue
         mine = in_recess & (u >= u0 - cell) & (u <= u1 + cell) & (v <= v1 + cell)

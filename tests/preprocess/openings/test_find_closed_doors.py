@@ -174,3 +174,16 @@ def test_a_closed_door_with_the_face_seen_beyond_both_jambs_has_no_unseen_edge()
     windows, doors = _detect([face_grid(1, [DOOR], rng=rng), _leaf(0.07, rng)], [0, 0])
     (d,) = doors
     assert d.unseen_edges == () and abs(d.width - 0.9) <= 0.03
+
+
+def test_a_closed_door_scanned_from_afar_in_points_farther_apart_than_a_cell_is_still_found():
+    # nonmanhattan 12: a far station saw the wall and the leaf in points 7 cm apart along it and 6 cm up it,
+    # leaving over half the 4 cm cells over the leaf empty
+    rng = np.random.default_rng(16)
+    u, v = (g.ravel() for g in np.meshgrid(np.arange(0.035, 5.0, 0.07), np.arange(0.03, 2.5, 0.06)))
+    leaf = (u > DOOR[0]) & (u < DOOR[1]) & (v < DOOR[3])
+    y = np.where(leaf, 0.07, 0.1) + rng.normal(0.0, 0.002, u.size)
+    windows, doors = _detect([np.column_stack([u, y, v])], [0])
+    (d,) = doors
+    assert windows == () and d.state == "closed"
+    assert abs(d.width - 0.9) <= 0.07 and abs(d.position[0] - 2.45) <= 0.035     # within a column's spacing
