@@ -176,8 +176,25 @@ def _blocked(frame, walls, others, settings):
     return out
 
 
+def _crossed(a, b, walls, ids):
+    """Whether a wall of ``walls`` other than ``ids`` stands across the plan segment ``a``-``b`` (between its
+    ends: walls ending at them meet the pieces, they do not cross the gap)."""
+    gap = LineString([a, b])
+    inner = gap.interpolate(0.5, normalized=True).buffer(gap.length / 2.0 - 1e-6) if gap.length > 2e-6 else None
+    if inner is None:
+        return False
+    for w in walls:
+        if w.id in ids:
+            continue
+        body = LineString([w.start, w.end]).buffer(w.width / 2.0, cap_style="flat")
+        if gap.intersection(body).intersects(inner):
+            return True
+    return False
+
+
 def _fragments(frames, walls, crossings, settings):
-    """Pairs of collinear walls with rays through the gap between their ends."""
+    """Pairs of collinear walls with rays through the gap between their ends and no wall across it (two walls
+    either side of a corridor, each ending at its wall, are no pieces of one wall)."""
     pairs = []
     for i, f in enumerate(frames):
         for j, g in enumerate(frames):
@@ -192,7 +209,8 @@ def _fragments(frames, walls, crossings, settings):
                 continue
             u = crossings[i].u
             through = int(((u > f.length) & (u < us[0])).sum())
-            if through >= settings.min_through_rays:
+            if through >= settings.min_through_rays and not _crossed(f.plan_point(f.length), f.plan_point(us[0]),
+                                                                     walls, (f.wall_id, g.wall_id)):
                 log.warning("walls %s and %s are pieces of one wall: %d rays pass through the %.2f m gap "
                             "between them (an opening the wall stage split the wall at); merge them",
                             f.wall_id, g.wall_id, through, gap)

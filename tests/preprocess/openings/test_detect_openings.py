@@ -107,6 +107,20 @@ def test_an_opening_across_the_gap_between_two_collinear_walls_asks_for_a_merge(
     assert found.doors == ()
 
 
+def test_two_collinear_walls_ending_at_the_walls_across_the_gap_between_them_ask_for_no_merge():
+    # office 6: two partitions either side of a corridor, in one line, each ending at a corridor wall; the
+    # rays through the corridor pass between their ends, yet they are two walls
+    from dataclasses import replace
+    rng = np.random.default_rng(7)
+    gap = (2.0, 2.9, 0.0, 2.5)
+    points, station, sensors = _scan([face_grid(1, [gap], rng=rng), rays_through(gap, SENSOR, rng=rng)])
+    pieces = [replace(host_wall(), id="W1", end=(2.0, 0.0)), replace(host_wall(), id="W2", start=(2.9, 0.0))]
+    corridor = [replace(host_wall(), id=name, start=(x, -3.0), end=(x, 3.0), width=0.12)
+                for name, x in (("W3", 2.06), ("W4", 2.84))]
+    found = detect_openings(points, pieces + corridor, STOREY, station=station, sensors=sensors, settings=SETTINGS)
+    assert found.merge == ()
+
+
 def test_without_sensor_positions_they_are_estimated_and_the_window_is_still_found():
     rng = np.random.default_rng(8)
     hole = (1.2, 2.4, 0.9, 2.1)
