@@ -439,20 +439,36 @@ def refine_directions(xy, faces, directions, *, settings=WallSettings(), lines=N
 
 
 def _faces_along(cols, sel, k, theta, min_cells, lintels, s):
+    """The faces of direction ``k`` (angle ``theta``) among the columns ``sel`` of ``cols``: one per peak of
+    their offsets' histogram, its band following its own line, split where its cells leave a gap.
+
+    Peaks closer than ``min_thickness`` are one to :func:`find_peaks`, but two walls in one line may stand a
+    few centimetres apart (two partitions, each a little off the other's line): the cells no face took form
+    peaks of their own, and their faces are kept along the stretches no face of the first round holds."""
     if len(sel) == 0:
         return []
     n = np.array([np.cos(theta), np.sin(theta)])
     u = np.array([-np.sin(theta), np.cos(theta)])
     d = cols.xy[sel] @ n
     t = cols.xy[sel] @ u
+    free = np.ones(len(sel), dtype=bool)
+    out = _peak_faces(cols, sel, k, theta, d, t, free, min_cells, lintels, s)
+    for face in _peak_faces(cols, sel, k, theta, d, t, free, min_cells, lintels, s):
+        if not any(abs(face.offset - f.offset) < s.min_thickness and min(face.t1, f.t1) > max(face.t0, f.t0)
+                   for f in out):
+            out.append(face)
+    return out
+
+
+def _peak_faces(cols, sel, k, theta, d, t, free, min_cells, lintels, s):
+    """The faces of the peaks of the offsets ``d`` of the ``free`` columns (its cells taken from ``free``)."""
     lo = d.min() - 3 * s.face_band
     nb = int(np.ceil((d.max() - lo + 3 * s.face_band) / s.offset_bin)) + 1
-    hist = np.bincount(((d - lo) / s.offset_bin).astype(np.int64), minlength=nb).astype(float)
+    hist = np.bincount(((d[free] - lo) / s.offset_bin).astype(np.int64), minlength=nb).astype(float)
     half = max(int(round(s.face_band / s.offset_bin)), 1)
     mass = ndimage.convolve1d(hist, np.ones(2 * half + 1), mode="constant")
     peaks = find_peaks(mass, height=min_cells, distance=max(int(s.min_thickness / s.offset_bin * 0.8), 1))
     peaks = peaks[np.argsort(-mass[peaks])]
-    free = np.ones(len(sel), dtype=bool)
     top_band = max(s.top_search, s.face_band)
     max_slope = np.tan(np.radians(s.face_tilt))
     out = []

@@ -81,6 +81,18 @@ def test_a_wall_a_degree_off_two_long_walls_is_found_along_its_whole_length():
     assert inner.length == pytest.approx(6.4, abs=0.05)
 
 
+def test_two_walls_in_one_line_a_few_centimetres_apart_each_keep_their_face():
+    # office 9: two partitions in one line, 3 cm off each other's; the heavier face's peak hid the other's
+    # (peaks closer than min_thickness are one), and the partition beyond lost its face
+    from scan2bim.walls.clean_storey import voxel_columns
+    rng = np.random.default_rng(8)
+    pts = np.vstack([_face_points((0.0, 0.0), (5.0, 0.0), rng),
+                     _face_points((7.0, 0.03), (11.0, 0.03), rng, step=0.02)])
+    wf = find_wall_planes(voxel_columns(pts, voxel_size=0.02, z_bin=0.1, reach_z=2.65), ceiling=2.7)
+    spans = sorted((round(min(f.point(np.array([f.t0, f.t1]))[:, 0]), 1), round(abs(f.offset), 2)) for f in wf.faces)
+    assert spans == [(0.0, 0.0), (7.0, 0.03)]
+
+
 def _wall_ending_in_a_doorway(junction):
     """Face y = 0 from x 0 to 2.5, then a door to 3.4 under a lintel (2.1 m up to the ceiling) and a stub to
     3.7, all seen beyond 2.5 at a grazing angle: scan columns 0.12 m apart, too far apart for their normals;
