@@ -452,22 +452,34 @@ def _faces_along(cols, sel, k, theta, min_cells, lintels, s):
     d = cols.xy[sel] @ n
     t = cols.xy[sel] @ u
     free = np.ones(len(sel), dtype=bool)
-    out = _peak_faces(cols, sel, k, theta, d, t, free, min_cells, lintels, s)
-    for face in _peak_faces(cols, sel, k, theta, d, t, free, min_cells, lintels, s):
+    out, peaks = _peak_faces(cols, sel, k, theta, d, t, free, min_cells, lintels, s)
+    # only the free cells near a peak (within the peaks' least distance and a face's band each side) can
+    # have been one peak with it
+    reach = _peak_distance(s) * s.offset_bin + 2.0 * s.face_band
+    beside = np.zeros(len(sel), dtype=bool)
+    for centre in peaks:
+        beside |= np.abs(d - centre) <= reach
+    for face in _peak_faces(cols, sel, k, theta, d, t, free & beside, min_cells, lintels, s)[0]:
         if not any(abs(face.offset - f.offset) < s.min_thickness and min(face.t1, f.t1) > max(face.t0, f.t0)
                    for f in out):
             out.append(face)
     return out
 
 
+def _peak_distance(s):
+    """The least distance (offset bins) between two peaks of a direction's offsets."""
+    return max(int(s.min_thickness / s.offset_bin * 0.8), 1)
+
+
 def _peak_faces(cols, sel, k, theta, d, t, free, min_cells, lintels, s):
-    """The faces of the peaks of the offsets ``d`` of the ``free`` columns (its cells taken from ``free``)."""
+    """The faces of the peaks of the offsets ``d`` of the ``free`` columns (its cells taken from ``free``),
+    and the peaks' offsets."""
     lo = d.min() - 3 * s.face_band
     nb = int(np.ceil((d.max() - lo + 3 * s.face_band) / s.offset_bin)) + 1
     hist = np.bincount(((d[free] - lo) / s.offset_bin).astype(np.int64), minlength=nb).astype(float)
     half = max(int(round(s.face_band / s.offset_bin)), 1)
     mass = ndimage.convolve1d(hist, np.ones(2 * half + 1), mode="constant")
-    peaks = find_peaks(mass, height=min_cells, distance=max(int(s.min_thickness / s.offset_bin * 0.8), 1))
+    peaks = find_peaks(mass, height=min_cells, distance=_peak_distance(s))
     peaks = peaks[np.argsort(-mass[peaks])]
     top_band = max(s.top_search, s.face_band)
     max_slope = np.tan(np.radians(s.face_tilt))
@@ -499,7 +511,7 @@ def _peak_faces(cols, sel, k, theta, d, t, free, min_cells, lintels, s):
             face = _face(cols, sel[r], k, theta, float(np.mean(d[r])), t0, t1, t[r], lintels.on(theta, centre, top_band),
                          s)
             out.append(replace(face, slope=slope, slope_at=float(np.mean(t[r]))) if slope else face)
-    return out
+    return out, lo + (peaks + 0.5) * s.offset_bin
 
 
 class Lintels:
