@@ -247,7 +247,7 @@ def _over_doorways(faces, lintels, s):
 def _on_own_line(f, t):
     """The plan points at ``t`` along face ``f``'s own line (its offset following its slope)."""
     t = np.asarray(t, dtype=float)
-    return np.multiply.outer(f.offset + f.slope * (t - f.slope_at), f.normal) + np.multiply.outer(t, f.along)
+    return np.multiply.outer(f.offset_at(t), f.normal) + np.multiply.outer(t, f.along)
 
 
 class _Lines:
