@@ -177,19 +177,11 @@ def _blocked(frame, walls, others, settings):
 
 
 def _crossed(a, b, walls, ids):
-    """Whether a wall of ``walls`` other than ``ids`` stands across the plan segment ``a``-``b`` (between its
-    ends: walls ending at them meet the pieces, they do not cross the gap)."""
+    """Whether a wall of ``walls`` other than ``ids`` stands across the plan segment ``a``-``b``: its body
+    holds a stretch of it (a wall touching it at a point does not)."""
     gap = LineString([a, b])
-    inner = gap.interpolate(0.5, normalized=True).buffer(gap.length / 2.0 - 1e-6) if gap.length > 2e-6 else None
-    if inner is None:
-        return False
-    for w in walls:
-        if w.id in ids:
-            continue
-        body = LineString([w.start, w.end]).buffer(w.width / 2.0, cap_style="flat")
-        if gap.intersection(body).intersects(inner):
-            return True
-    return False
+    return any(gap.intersection(LineString([w.start, w.end]).buffer(w.width / 2.0, cap_style="flat")).length > 1e-6
+               for w in walls if w.id not in ids)
 
 
 def _fragments(frames, walls, crossings, settings):
@@ -266,6 +258,11 @@ def _fit_near(cells, frame, settings):
     return fit, WallPoints(u[near], n_wide[keep], v[near], rows[near])
 
 
+def _hinge_edge(swing):
+    """The edge (``"u0"`` or ``"u1"``) an open door's ``swing`` is hinged at."""
+    return "u0" if swing.hinge == "start" else "u1"
+
+
 def _leaf_jamb(near, frame, m, swing, settings):
     """``m`` (an open door's :class:`Measured`) with its hinge jamb where its leaf stands, and its swing.
 
@@ -286,11 +283,11 @@ def _leaf_jamb(near, frame, m, swing, settings):
         swing = door_swing(near, frame, edges["u0"], edges["u1"], settings=settings)
         if swing is None:
             return m, None
-        hinge = "u0" if swing.hinge == "start" else "u1"
+        hinge = _hinge_edge(swing)
         # the leaf pins its hinge jamb; a jamb moved on the other side stays unseen
         unseen = m.unseen + tuple(k for k in shadowed if k != hinge)
     else:
-        hinge = "u0" if swing.hinge == "start" else "u1"
+        hinge = _hinge_edge(swing)
         out = 1.0 if hinge == "u1" else -1.0             # out of the opening, along the wall
         edge = edges[hinge]
         foot = leaf_foot(near, frame, swing, tuple(sorted((edge, edge - out * settings.leaf_box))), m.u1 - m.u0,
@@ -414,7 +411,7 @@ def _nearer_faces(m, kind, swing):
     leaf's shadow). A door whose leaf was not found keeps the faces' average."""
     if kind == DOOR and swing is None:
         return m
-    hinge = None if swing is None else ("u0" if swing.hinge == "start" else "u1")
+    hinge = None if swing is None else _hinge_edge(swing)
     take = {}
     for key, left, right in m.sides:
         if key == hinge:

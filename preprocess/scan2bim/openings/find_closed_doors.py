@@ -67,16 +67,27 @@ def _edge(values, across, cell, upper):
     return float(np.median(row_ends(values, across, cell, upper)))
 
 
+def _band(settings):
+    """How many cells wide the bands beyond a patch's jambs and above its head are (``recess_bound``)."""
+    return max(1, int(math.ceil(settings.recess_bound / settings.cell)))
+
+
+def _beyond_jamb(sl, k, band):
+    """The cells ``band`` wide beyond jamb ``k`` (0 the start, 1 the end) of the patch ``sl``, over its rows."""
+    i0, i1, rows = sl[0].start, sl[0].stop, slice(sl[1].start, sl[1].stop)
+    return np.s_[max(i0 - band, 0):i0, rows] if k == 0 else np.s_[i1:i1 + band, rows]
+
+
 def _bounded(face, recess, sl, settings):
     """Whether the cells above the patch's head, and beyond its jambs where seen, are mostly face.
 
     The head must have been seen, and at least one jamb: a recess reaching the
     wall's top is a niche or another wall, not a door in its frame.
     """
-    band = max(1, int(math.ceil(settings.recess_bound / settings.cell)))
-    i0, i1, j0, j1 = sl[0].start, sl[0].stop, sl[1].start, sl[1].stop
+    band = _band(settings)
+    i0, i1, j1 = sl[0].start, sl[0].stop, sl[1].stop
     seen = []
-    for b in (np.s_[i0:i1, j1:j1 + band], np.s_[max(i0 - band, 0):i0, j0:j1], np.s_[i1:i1 + band, j0:j1]):
+    for b in (np.s_[i0:i1, j1:j1 + band], _beyond_jamb(sl, 0, band), _beyond_jamb(sl, 1, band)):
         f, r = face[b], recess[b]
         observed = int(f.sum() + r.sum())
         if observed and f.sum() / observed < settings.min_bound_share:
@@ -164,9 +175,8 @@ def _hidden_jamb(face, recess, sl, k, frame, settings):
     """Where the face resumes beyond jamb ``k`` (0 the start, 1 the end) of the patch ``sl``, when nothing was
     seen in the band ``recess_bound`` wide beyond it (a shadow: a bookcase in front of the wall hid the jamb
     and the leaf's edge; the door may reach that far); ``None`` where something was seen there."""
-    band = max(1, int(math.ceil(settings.recess_bound / settings.cell)))
     i0, i1, rows = sl[0].start, sl[0].stop, slice(sl[1].start, sl[1].stop)
-    beyond = np.s_[max(i0 - band, 0):i0, rows] if k == 0 else np.s_[i1:i1 + band, rows]
+    beyond = _beyond_jamb(sl, k, _band(settings))
     if face[beyond].any() or recess[beyond].any():
         return None
     columns = np.flatnonzero(face[:, rows].any(axis=1))
