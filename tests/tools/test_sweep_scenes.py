@@ -1,0 +1,55 @@
+"""tools/sweep_scenes.py: many scenes simulated, run and scored at once, and two sweeps compared."""
+import importlib.util
+import json
+
+import pytest
+
+from tests.conftest import REPO
+
+_SPEC = importlib.util.spec_from_file_location("sweep_scenes", REPO / "tools" / "sweep_scenes.py")
+sweep = importlib.util.module_from_spec(_SPEC)
+_SPEC.loader.exec_module(sweep)
+
+
+def test_scenes_are_read_from_presets_with_seeds_and_seed_ranges():
+    assert sweep.parse_scenes("office:1-3, apartment:5,office:2") == [
+        ("office", 1), ("office", 2), ("office", 3), ("apartment", 5)]
+
+
+def test_the_readme_scenes_are_the_forty_nine_it_reports():
+    assert len(sweep.parse_scenes(sweep.README_SCENES)) == 49
+
+
+@pytest.mark.parametrize("text", ["office", "office:", "office:a", "office:3-1", ":1"])
+def test_a_malformed_scene_is_refused_with_the_form_it_takes(text):
+    with pytest.raises(ValueError, match="office:1-3"):
+        sweep.parse_scenes(text)
+
+
+def test_a_sweep_scores_its_scene_and_a_second_sweep_of_the_same_code_matches_it(tmp_path, capsys):
+    assert sweep.main(["--scenes", "small:2", "--workdir", str(tmp_path), "--tag", "a", "--jobs", "1"]) == 0
+    first = json.loads((tmp_path / "a" / "summary.json").read_text())
+    row, = first["scenes"]
+    assert row["scene"] == "small_2"
+    # the bundled sample is this scene: every door and window is found
+    assert row["doors"]["f1"] == 1.0 and row["windows"]["f1"] == 1.0
+    assert first["totals"]["scenes"] == 1 and first["totals"]["window_f1_1"] == 1
+    capsys.readouterr()
+    assert sweep.main(["--scenes", "small:2", "--workdir", str(tmp_path), "--tag", "b", "--compare", "a",
+                       "--jobs", "1"]) == 0
+    out = capsys.readouterr().out
+    assert "hand-offs differing from a: 0 of 1 scenes" in out
+
+
+def test_a_scene_that_cannot_be_simulated_is_reported_and_fails_the_sweep(tmp_path, capsys):
+    assert sweep.main(["--scenes", "nosuchpreset:1", "--workdir", str(tmp_path), "--jobs", "1"]) == 1
+    out = capsys.readouterr().out
+    assert "nosuchpreset_1" in out and "invalid choice: 'nosuchpreset'" in out
+    assert json.loads((tmp_path / "current" / "summary.json").read_text())["totals"]["failed"] == 1
+
+
+def test_comparing_with_a_sweep_that_never_ran_names_it_before_anything_runs(tmp_path, capsys):
+    with pytest.raises(SystemExit):
+        sweep.main(["--scenes", "small:2", "--workdir", str(tmp_path), "--compare", "never"])
+    assert "no sweep tagged 'never'" in capsys.readouterr().err
+    assert not (tmp_path / "scenes").exists()
