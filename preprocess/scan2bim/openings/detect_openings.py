@@ -37,15 +37,16 @@ from ..handoff.model import DOOR, EDGE_OUTWARD, Opening
 from .classify_holes import classify_hole
 from .door_swing import door_swing, leaf_foot
 from .find_closed_doors import find_closed_doors
+from .find_fragments import find_fragments
 from .find_hidden_doors import find_hidden_doors
 from .find_hidden_faces import find_hidden_faces
 from .find_holes import THROUGH, face_points, face_rasters, find_holes, on_either_face
 from .fit_faces import fit_faces
 from .in_threads import largest_first
+from .locate_sensors import fit_located_heights, locate_stations, storey_rows
 from .measure_openings import Measured, grow_to_minimum, measure_opening, meet
 from .project_to_wall import PlanIndex, WallPoints, project_cells, wall_frame
-from .trace_rays import (CHUNK, estimate_sensors, fit_heights, ray_sample, sample_stride, sort_stations,
-                         trace_rays, with_heights)
+from .trace_rays import trace_rays
 
 log = logging.getLogger(__name__)
 
@@ -174,40 +175,6 @@ def _blocked(frame, walls, others, settings):
             us = [(np.asarray(c) - frame.start) @ frame.direction for c in part.coords]
             out.append((min(us), max(us)))
     return out
-
-
-def _crossed(a, b, walls, ids):
-    """Whether a wall of ``walls`` other than ``ids`` stands across the plan segment ``a``-``b``: its body
-    holds a stretch of it (a wall touching it at a point does not)."""
-    gap = LineString([a, b])
-    return any(gap.intersection(LineString([w.start, w.end]).buffer(w.width / 2.0, cap_style="flat")).length > 1e-6
-               for w in walls if w.id not in ids)
-
-
-def _fragments(frames, walls, crossings, settings):
-    """Pairs of collinear walls with rays through the gap between their ends and no wall across it (two walls
-    either side of a corridor, each ending at its wall, are no pieces of one wall)."""
-    pairs = []
-    for i, f in enumerate(frames):
-        for j, g in enumerate(frames):
-            if j == i or abs(float(f.direction @ g.direction)) < math.cos(math.radians(settings.collinear_angle)):
-                continue
-            offsets = [(np.asarray(g.plan_point(t)) - f.start) @ f.normal for t in (0.0, g.length)]
-            if max(abs(o) for o in offsets) > settings.collinear_offset:
-                continue
-            us = sorted((np.asarray(g.plan_point(t)) - f.start) @ f.direction for t in (0.0, g.length))
-            gap = us[0] - f.length
-            if not 0.0 < gap <= settings.max_fragment_gap:
-                continue
-            u = crossings[i].u
-            through = int(((u > f.length) & (u < us[0])).sum())
-            if through >= settings.min_through_rays and not _crossed(f.plan_point(f.length), f.plan_point(us[0]),
-                                                                     walls, (f.wall_id, g.wall_id)):
-                log.warning("walls %s and %s are pieces of one wall: %d rays pass through the %.2f m gap "
-                            "between them (an opening the wall stage split the wall at); merge them",
-                            f.wall_id, g.wall_id, through, gap)
-                pairs.append(tuple(sorted((f.wall_id, g.wall_id))))
-    return tuple(sorted(set(pairs)))
 
 
 def _sides(near, frame, seen_by, sensors):
@@ -470,87 +437,6 @@ def _bounded(found, blocked, clearance):
     return out
 
 
-def _sensors(points, rows, station, count, sensors, floor, settings, here=None, weights=None):
-    """Known sensor positions of ``count`` stations, with the unknown ones estimated from the points ``rows``
-    of ``points`` (``None``: all of them; ``station`` is each point's station), and the indices of those
-    estimated. Only the stations ``here`` (``None``: all) are estimated; the others stay NaN."""
-    out = np.full((count, 3), np.nan)
-    if sensors is not None:
-        known = np.asarray(sensors, dtype=np.float64)[:count]
-        out[:len(known)] = known
-    unknown = ~np.isfinite(out).all(axis=1)
-    if here is not None:
-        standing = np.zeros(count, dtype=bool)       # a station ``here`` does not name is not here
-        given = np.asarray(here, dtype=bool)[:count]
-        standing[:len(given)] = given
-        away = unknown & ~standing
-        if away.any():
-            log.info("%d station(s) stand on another storey: their sensors are not estimated here", away.sum())
-        unknown &= ~away
-    fill = np.zeros(0, dtype=np.int64)
-    if unknown.any():
-        estimated = estimate_sensors(points, station, floor=floor, settings=settings, rows=rows, weights=weights)
-        fill = np.flatnonzero(unknown[:len(estimated)])
-        out[fill] = estimated[fill]
-        log.info("sensor positions of %d station(s) estimated from their points", len(fill))
-    return out, fill
-
-
-@dataclass(frozen=True)
-class _Located:
-    """The sensors (those estimated at the assumed height), the stations' points sorted around them, which
-    were estimated, and the traced sample's weights (``None``: each point stands for itself)."""
-
-    sensors: np.ndarray
-    stations: object
-    estimated: np.ndarray
-    weights: object
-
-
-def _stations(points, low, high, station, sensors, floor, settings, here=None, weights=None):
-    """The sensors and the stations' points sorted around them (:func:`.sort_stations`): a :class:`_Located`.
-
-    Unknown sensors of the stations ``here`` are estimated (:func:`_sensors`) from the points that are traced,
-    those from height ``low`` to ``high``: all the storey's points when there are at most ``ray_points``, an
-    even sample of them otherwise (the density peak above a sensor shows in a sample as well).
-    """
-    count = int(np.max(station)) + 1 if station is not None and len(station) else 1
-    sample = ray_sample(points, station=station, settings=settings)
-    weights = None if weights is None else np.asarray(weights)[::sample_stride(len(points), settings)]
-    sensors, estimated = _sensors(sample[0], _storey_rows(sample[0], low, high), sample[1], count, sensors, floor,
-                                  settings, here, weights)
-    stations = sort_stations(points, station=station, sensors=sensors, settings=settings, sample=sample)
-    return _Located(sensors, stations, estimated, weights)
-
-
-def _heights(located, storey, settings):
-    """The sensors of ``located`` with the estimated ones' heights fitted to their points on ``storey``'s
-    ceiling (:func:`.trace_rays.fit_heights`), and the stations sorted around them."""
-    if not len(located.estimated):
-        return located.sensors, located.stations
-    sensors = fit_heights(located.stations, located.sensors, floor=storey.floor, ceiling=storey.ceiling,
-                          settings=settings, weights=located.weights, which=located.estimated)
-    return sensors, with_heights(located.stations, sensors)
-
-
-def _storey_rows(points, low, high, *, slabs=(), band=0.0):
-    """The rows of ``points`` from height ``low`` to ``high`` farther than ``band`` from every height in
-    ``slabs`` (the floor and ceiling: the walls' points without the slabs'); ``None`` for all the rows.
-    In chunks of ``CHUNK`` points, in one thread (the work is memory-bound: two threads were slower)."""
-    parts = []
-    kind = np.int32 if len(points) < 2 ** 31 else np.int64     # 4 bytes a row, not 8
-    for start in range(0, len(points), CHUNK):
-        # one strided read of the heights, then contiguous passes (each pass over the strided column took longer)
-        z = np.ascontiguousarray(points[start:start + CHUNK, 2])
-        keep = (z >= low) & (z <= high)
-        if band > 0.0:
-            for h in slabs:
-                keep &= np.abs(z - h) > band
-        parts.append((np.flatnonzero(keep) + start).astype(kind))
-    rows = np.concatenate(parts) if parts else np.zeros(0, dtype=kind)
-    return None if len(rows) == len(points) else rows
-
-
 def detect_openings(points, walls, storey, *, station=None, sensors=None, settings, first_ids=(1, 1), here=None,
                     weights=None):
     """The windows and doors of ``storey`` in ``walls``: an :class:`Openings`.
@@ -597,15 +483,16 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
         low, high = storey.floor - settings.face_outside, top + settings.face_outside
         # the sensors are estimated, and each station's points sorted around its sensor, in the pool while the
         # walls' points are taken, indexed and gathered in this thread
-        ahead = lambda: _stations(points, low, high, station, sensors, storey.floor, settings,  # noqa: E731
-                                  here, weights)
+        ahead = lambda: locate_stations(points, low, high, station=station, sensors=sensors,  # noqa: E731
+                                        floor=storey.floor, settings=settings, here=here, weights=weights)
         known = pool.submit(ahead) if pool is not None else None
         # the estimated sensors' heights are fitted once they are placed, while the walls' evidence (which needs
         # their plan positions only) is worked out; the rays need them
-        fitted = pool.submit(lambda: _heights(known.result(), storey, settings)) if pool is not None else None
+        fitted = (pool.submit(lambda: fit_located_heights(known.result(), storey, settings=settings))
+                  if pool is not None else None)
         # the rows of the walls' points (None: all of them), indexed without a copy
         index = PlanIndex(points, cell=settings.index_cell,
-                          rows=_storey_rows(points, low, high, slabs=(storey.floor, storey.ceiling),
+                          rows=storey_rows(points, low, high, slabs=(storey.floor, storey.ceiling),
                                             band=settings.slab_band))
         # the faces where the points are: openings are measured in these frames, placed on the walls' own lines.
         # The points are gathered in this thread (the work is memory-bound: two threads at it took twice as long
@@ -616,7 +503,7 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
             evidence = [_wall_evidence(_gather(points, index, f, settings), f, station, lambda: located.sensors,
                                        settings) for f in frames]
             del index
-            sensors, stations = _heights(located, storey, settings)
+            sensors, stations = fit_located_heights(located, storey, settings=settings)
         else:
             sensors_of = lambda: known.result().sensors  # noqa: E731
             pending = []
@@ -660,7 +547,7 @@ def detect_openings(points, walls, storey, *, station=None, sensors=None, settin
                                        f.u1 - f.u0, f.v1 - f.v0, f.v0, confidence=confidence,
                                        unseen_edges=unseen, unseen_reach=_unseen_reach(f)))
                 window_no += 1
-    merge = _fragments(frames, mine, crossings, settings)
+    merge = find_fragments(frames, mine, crossings, settings=settings)
     log.info("%s: %d windows, %d doors (%d closed) in %d walls", storey.name, len(windows), len(doors),
              sum(d.state == "closed" for d in doors), len(frames))
     return Openings(tuple(windows), tuple(doors), merge, hidden)
