@@ -12,8 +12,8 @@ and writes them to ``WORKDIR/TAG/summary.json``::
     # ... change the code ...
     .venv/bin/python tools/sweep_scenes.py --tag after --compare before
 
-``--compare`` names the scenes whose hand-off differs from the other tag's,
-file by file, and shows both rows where the figures differ. Run it alone on
+``--compare`` names the scenes whose hand-off (file by file) or warnings
+differ from the other tag's, and shows both rows where the figures differ. Run it alone on
 the machine (each scene runs in its own process, ``--jobs`` at a time), and
 not beside a benchmark.
 """
@@ -55,9 +55,10 @@ def parse_scenes(text):
     return out
 
 
-def _scan2bim(*args):
+def _scan2bim(*args, quiet=True):
     """Run the scan2bim command line in a process of its own; its exit code and output."""
-    run = subprocess.run([sys.executable, "-m", "scan2bim.cli.main", "-q", *args], capture_output=True, text=True)
+    run = subprocess.run([sys.executable, "-m", "scan2bim.cli.main"] + (["-q"] if quiet else []) + list(args),
+                         capture_output=True, text=True)
     return run.returncode, run.stdout + run.stderr
 
 
@@ -70,7 +71,7 @@ def sweep_one(preset, seed, workdir, tag):
         code, text = _scan2bim("simulate", "--preset", preset, "--seed", str(seed), "-o", str(scene))
         if code:
             return {"scene": name, "error": "simulate failed: " + text.strip()}
-    code, text = _scan2bim("run", str(scene / "cloud.laz"), "-o", str(result), "--no-preview")
+    code, text = _scan2bim("run", str(scene / "cloud.laz"), "-o", str(result), "--no-preview", quiet=False)
     (workdir / tag / (name + ".log")).write_text(text)
     if code:
         return {"scene": name, "error": "run failed: " + text.strip()}
@@ -162,6 +163,12 @@ def totals_text(t):
     ]
 
 
+def warnings_of(workdir, tag, name):
+    """The warnings ``scan2bim run`` gave on scene ``name`` in sweep ``tag`` (its log's WARNING lines)."""
+    log = workdir / tag / (name + ".log")
+    return [line for line in log.read_text().splitlines() if line.startswith("WARNING")] if log.is_file() else []
+
+
 def differing_files(workdir, tag, other, name):
     """The hand-off files of scene ``name`` that differ between ``tag`` and ``other`` (missing counts)."""
     a, b = workdir / tag / name, workdir / other / name
@@ -201,6 +208,8 @@ def main(argv=None):
         if args.compare:
             before = earlier.get(r["scene"])
             files = differing_files(workdir, args.tag, args.compare, r["scene"])
+            if warnings_of(workdir, args.tag, r["scene"]) != warnings_of(workdir, args.compare, r["scene"]):
+                files.append("the warnings")
             if files:
                 changed += 1
                 print("    hand-off differs from %s: %s" % (args.compare, ", ".join(files)))

@@ -39,6 +39,10 @@ def test_a_sweep_scores_its_scene_and_a_second_sweep_of_the_same_code_matches_it
                        "--jobs", "1"]) == 0
     out = capsys.readouterr().out
     assert "hand-offs differing from a: 0 of 1 scenes" in out
+    # a hand-off that a change of the code moved is named, file by file
+    moved = tmp_path / "b" / "small_2" / "windows.geojson"
+    moved.write_text(moved.read_text().replace('"width": ', '"width": 1', 1))       # 0.9 m becomes 10.9 m
+    assert sweep.differing_files(tmp_path, "b", "a", "small_2") == ["windows.geojson"]
 
 
 def test_a_scene_that_cannot_be_simulated_is_reported_and_fails_the_sweep(tmp_path, capsys):
