@@ -11,6 +11,7 @@ and writes them to ``WORKDIR/TAG/summary.json``::
     .venv/bin/python tools/sweep_scenes.py --tag before            # the 49 scenes of the README
     # ... change the code ...
     .venv/bin/python tools/sweep_scenes.py --tag after --compare before
+    .venv/bin/python tools/sweep_scenes.py --tag wider --compare before --config wider.toml
 
 ``--compare`` names the scenes whose hand-off (file by file) or warnings
 differ from the other tag's, and shows both rows where the figures differ. Run it alone on
@@ -62,8 +63,9 @@ def _scan2bim(*args, quiet=True):
     return run.returncode, run.stdout + run.stderr
 
 
-def sweep_one(preset, seed, workdir, tag):
-    """Simulate (once), run and evaluate one scene; its figures as a dict (``error`` where a step failed)."""
+def sweep_one(preset, seed, workdir, tag, config=None):
+    """Simulate (once), run (with the settings file ``config``, if given) and evaluate one scene; its figures
+    as a dict (``error`` where a step failed)."""
     name = "%s_%d" % (preset, seed)
     scene = workdir / "scenes" / name
     result = workdir / tag / name
@@ -71,7 +73,8 @@ def sweep_one(preset, seed, workdir, tag):
         code, text = _scan2bim("simulate", "--preset", preset, "--seed", str(seed), "-o", str(scene))
         if code:
             return {"scene": name, "error": "simulate failed: " + text.strip()}
-    code, text = _scan2bim("run", str(scene / "cloud.laz"), "-o", str(result), "--no-preview", quiet=False)
+    extra = ["--config", str(config)] if config else []
+    code, text = _scan2bim("run", str(scene / "cloud.laz"), "-o", str(result), "--no-preview", *extra, quiet=False)
     (workdir / tag / (name + ".log")).write_text(text)
     if code:
         return {"scene": name, "error": "run failed: " + text.strip()}
@@ -177,13 +180,14 @@ def differing_files(workdir, tag, other, name):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(prog="sweep_scenes.py", description=__doc__.split("\n\n")[0])
     parser.add_argument("--scenes", default=README_SCENES, help="PRESET:SEED or PRESET:FIRST-LAST, comma-separated "
                         "(default: the README's %s)" % README_SCENES)
     parser.add_argument("--workdir", default="/tmp/scan2bim-sweep", help="where scenes and results go")
     parser.add_argument("--tag", default="current", help="name of this sweep's results (default current)")
     parser.add_argument("--compare", metavar="TAG", help="compare with the results of an earlier sweep")
     parser.add_argument("--jobs", type=int, default=2, help="scenes at a time (default 2)")
+    parser.add_argument("--config", metavar="FILE", help="settings file for scan2bim run (to compare settings)")
     args = parser.parse_args(argv)
     try:
         scenes = parse_scenes(args.scenes)
@@ -191,6 +195,10 @@ def main(argv=None):
         parser.error(str(exc))
     if args.jobs < 1:
         parser.error("--jobs must be 1 or more")
+    if args.config:
+        code, text = _scan2bim("config", "--check", args.config)
+        if code:
+            parser.error(text.strip().replace("error: ", "", 1))
     workdir = Path(args.workdir)
     earlier = {}
     if args.compare:
@@ -201,7 +209,7 @@ def main(argv=None):
     (workdir / args.tag).mkdir(parents=True, exist_ok=True)
     (workdir / "scenes").mkdir(parents=True, exist_ok=True)
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        rows = list(pool.map(lambda s: sweep_one(s[0], s[1], workdir, args.tag), scenes))
+        rows = list(pool.map(lambda s: sweep_one(s[0], s[1], workdir, args.tag, args.config), scenes))
     changed = 0
     for r in rows:
         print(row_text(r))

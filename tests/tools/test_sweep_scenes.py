@@ -57,3 +57,18 @@ def test_comparing_with_a_sweep_that_never_ran_names_it_before_anything_runs(tmp
         sweep.main(["--scenes", "small:2", "--workdir", str(tmp_path), "--compare", "never"])
     assert "no sweep tagged 'never'" in capsys.readouterr().err
     assert not (tmp_path / "scenes").exists()
+
+
+def test_a_settings_file_goes_to_every_run_and_a_bad_one_is_refused_before_anything_runs(tmp_path, capsys):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[openings]\nno_such_key = 1\n")
+    with pytest.raises(SystemExit):
+        sweep.main(["--scenes", "small:2", "--workdir", str(tmp_path / "w"), "--config", str(bad)])
+    assert "no_such_key" in capsys.readouterr().err
+    assert not (tmp_path / "w").exists()
+    strict = tmp_path / "strict.toml"
+    strict.write_text("[openings]\nmin_through_rays = 100000\n")      # no hole has that many rays through it
+    assert sweep.main(["--scenes", "small:2", "--workdir", str(tmp_path / "w"), "--config", str(strict),
+                       "--jobs", "1"]) == 0
+    row, = json.loads((tmp_path / "w" / "current" / "summary.json").read_text())["scenes"]
+    assert row["windows"]["f1"] == 0.0
