@@ -83,6 +83,7 @@ def describe_document(doc):
             "unconnected_height": double(wall, bip.WALL_USER_HEIGHT_PARAM),
             "base_offset": double(wall, bip.WALL_BASE_OFFSET),
             "location_line": wall.get_Parameter(bip.WALL_KEY_REF_PARAM).AsInteger(),
+            "comments": wall.get_Parameter(bip.ALL_MODEL_INSTANCE_COMMENTS).AsString(),
         })
     for key, category in (("windows", DB.BuiltInCategory.OST_Windows), ("doors", DB.BuiltInCategory.OST_Doors)):
         for instance in collect(DB.FamilyInstance, category):
@@ -100,6 +101,7 @@ def describe_document(doc):
                 "size_from": "type" if size_owner is symbol else "instance",
                 "facing": _direction(instance.FacingOrientation), "hand": _direction(instance.HandOrientation),
                 "facing_flipped": instance.FacingFlipped, "hand_flipped": instance.HandFlipped,
+                "comments": instance.get_Parameter(bip.ALL_MODEL_INSTANCE_COMMENTS).AsString(),
             })
     return result
 

@@ -10,7 +10,7 @@ inside one transaction group and return an
 :class:`~scan2bim_revit.transactions.ImportFailed` after rolling back.
 """
 from scan2bim_revit import levels as levels_mod
-from scan2bim_revit import openings, tagging, walls, wall_types
+from scan2bim_revit import openings, scan_notes, tagging, walls, wall_types
 from scan2bim_revit.missing_elements import handle_missing, missing_ids
 from scan2bim_revit.placement import describe_placement, plan_origin
 from scan2bim_revit.report import CREATED, SKIPPED, UNCHANGED, UPDATED, ImportReport
@@ -58,17 +58,34 @@ def _place_wall(doc, handoff, item, tagged, found_levels, types, options, report
     wall_type = types[millimetres(item["width"])]
     level = found_levels[item["level"]]
     existing = tagged.get(item["id"])
+    note = scan_notes.wall_note(item)
     if existing is not None:
         changes = walls.update_wall(doc, existing, item, wall_type, level, options, origin)
+        notes = _scan_note(existing, note, changes, told=True)
         if changes:
-            report.add(UPDATED, "wall", item["id"], existing, "changed: " + ", ".join(changes))
+            report.add(UPDATED, "wall", item["id"], existing, _with_notes("changed: " + ", ".join(changes), notes))
         else:
-            report.add(UNCHANGED, "wall", item["id"], existing, "already up to date")
+            report.add(UNCHANGED, "wall", item["id"], existing, _with_notes("already up to date", notes))
         return
     wall = walls.create_wall(doc, item, wall_type, level, options, origin)
+    notes = _scan_note(wall, note, None, told=True)
     tagging.tag_element(wall, "wall", item["id"], handoff.source)
-    report.add(CREATED, "wall", item["id"], wall, "{}, {:.2f} m high".format(
-        wall_types.wall_type_name(item["width"]), item["height"]))
+    report.add(CREATED, "wall", item["id"], wall, _with_notes("{}, {:.2f} m high".format(
+        wall_types.wall_type_name(item["width"]), item["height"]), notes))
+
+
+def _scan_note(element, note, changes, told=False):
+    """Write ``note`` (what the scan could not show) in ``element``'s Comments (:mod:`.scan_notes`); an update's
+    ``changes`` get ``"comments"`` when they changed. Returns what the report says of it: the note itself
+    where it was written and ``told`` (the report says nothing else of it), else whether a comment written
+    in Revit was kept or the old note cleared."""
+    outcome = scan_notes.write_note(element, note)
+    if changes is not None and outcome in (scan_notes.WRITTEN, scan_notes.CLEARED):
+        changes.append("comments")
+    if outcome == scan_notes.WRITTEN and told:
+        return [note]
+    said = scan_notes.report_note(outcome, note)
+    return [said] if said else []
 
 
 def _opening_step(doc, handoff, kind, options, report):
@@ -113,12 +130,14 @@ def _place_opening(doc, handoff, item, kind, base, hosts, tagged, tolerance, rep
     if existing is not None:
         changes, notes = openings.update_opening(doc, existing, item, base, kind, level, report, tolerance,
                                                  origin)
+        notes = notes + _scan_note(existing, scan_notes.opening_note(item), changes, told=True)
         if changes:
             report.add(UPDATED, kind, item["id"], existing, _with_notes("changed: " + ", ".join(changes), notes))
         else:
             report.add(UNCHANGED, kind, item["id"], existing, _with_notes("already up to date", notes))
         return
     instance, notes = openings.create_opening(doc, item, base, kind, host, level, report, origin)
+    notes = notes + _scan_note(instance, scan_notes.opening_note(item), None)      # its notes say it already
     tagging.tag_element(instance, kind, item["id"], handoff.source)
     report.add(CREATED, kind, item["id"], instance, _with_notes("{}{} in wall {}, sill {:.2f} m".format(
         note, openings.opening_type_name(item["width"], item["height"]), item["host_wall_id"], item["sill"]),

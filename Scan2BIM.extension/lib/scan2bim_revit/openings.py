@@ -23,6 +23,7 @@ from scan2bim_revit.door_swing import apply_swing, describe_swing
 from scan2bim_revit.errors import OpeningTypeError
 from scan2bim_revit.parameters import BIP, get_double, has_parameter, set_double
 from scan2bim_revit.report import CREATED
+from scan2bim_revit.scan_notes import opening_note
 from scan2bim_revit.units import millimetres, to_feet
 
 NAME_FORMAT = "Scan2BIM {} x {}"
@@ -142,16 +143,8 @@ def create_opening(doc, item, base, kind, host, level, report, origin):
         notes.append(describe_swing(item["swing"]))
         notes.extend(refused)
     if item.get("unseen_edges"):
-        notes.append(describe_unseen(item["unseen_edges"], item.get("unseen_reach")))
+        notes.append(opening_note(item))
     return instance, notes
-
-
-def describe_unseen(edges, reach=None):
-    """``'the scan did not see its end edge: check the size on site'`` for the report; with ``reach``
-    (``{"end": 0.35}``), ``'... end edge (it may reach 0.35 m farther at its end): ...'``."""
-    bounds = ["{:.2f} m farther at its {}".format(reach[edge], edge) for edge in edges if reach and edge in reach]
-    told = " (it may reach {})".format(", ".join(bounds)) if bounds else ""
-    return "the scan did not see its {} edge{}: check the size on site".format(" and ".join(edges), told)
 
 
 def update_opening(doc, instance, item, base, kind, level, report, tolerance, origin):
