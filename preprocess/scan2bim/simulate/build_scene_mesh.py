@@ -133,6 +133,28 @@ def _filler(builder, corners, z0, z1, *, top=None, bottom=None, other):
     builder.add_labelled((v, t), labels)
 
 
+def _window_frames(builder, level, settings):
+    """Each window's frame, ``window_frame_width`` wide and ``window_frame_depth`` deep, inside the opening in the
+    middle of the wall's thickness: its jambs against the reveals, its head under the soffit, its rail on the
+    sill (none when the width is 0)."""
+    fw, fd = settings.window_frame_width, settings.window_frame_depth
+    if fw <= 0.0:
+        return
+    walls = {w.id: w for w in level.walls}
+    for o in level.openings:
+        if o.kind != "window":
+            continue
+        wall = walls[o.wall_id]
+        obj = SceneObject("window", level.index, o.id, o.rooms)
+        bottom, top = level.elevation + o.sill, level.elevation + o.sill + o.height
+        depth = min(fd, wall.thickness)
+        for jamb in (-1.0, 1.0):
+            builder.add(corners_box_mesh(_frame(wall, o.along + jamb * (o.width - fw) / 2.0, 0.0, fw, depth),
+                                         bottom, top), obj)
+        for z0 in (bottom, top - fw):
+            builder.add(corners_box_mesh(_frame(wall, o.along, 0.0, o.width - 2.0 * fw, depth), z0, z0 + fw), obj)
+
+
 def _doors(builder, level, rng, settings):
     walls = {w.id: w for w in level.walls}
     z0 = level.elevation
@@ -219,6 +241,7 @@ def build_scene_mesh(plan, *, rng, settings, furniture=1.0):
     obstacles = []
     for level in plan.levels:
         _walls(builder, plan, level, settings)
+        _window_frames(builder, level, settings)
         _doors(builder, level, rng, settings)
         items, footprints = furnish_rooms(level, rng=rng, amount=furniture, settings=settings)
         for number, (cls, room_id, mesh) in enumerate(items):

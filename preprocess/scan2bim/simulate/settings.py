@@ -42,6 +42,10 @@ class SimulateSettings:
         0.03, "How far a closed door leaf sits back from the wall face, in metres.", low=0.0, high=0.2)
     frame_depth: float = setting(0.015, "How far a door frame stands proud of the wall face, in metres.", low=0.0, high=0.1)
     frame_width: float = setting(0.06, "Width of a door frame's casing on the wall face, in metres.", low=0.0, high=0.3)
+    window_frame_width: float = setting(0.0, "Width (m) of a window frame's profile, seen from the room: a frame "
+                                        "inside the opening, in the middle of the wall's thickness, around the "
+                                        "glass (which returns nothing). 0: no frames.", low=0.0, high=0.3)
+    window_frame_depth: float = setting(0.07, "... and its depth across the wall (m).", low=0.01, high=0.5)
     slab_thickness: float = setting(0.25, "Thickness of floor, ceiling and storey slabs, in metres.", low=0.05, high=1.0)
     outside_extent: float = setting(35.0, "How far the outside ground reaches beyond the building, in metres.",
                                     low=0.0, high=200.0)
