@@ -12,6 +12,7 @@ and writes them to ``WORKDIR/TAG/summary.json``::
     # ... change the code ...
     .venv/bin/python tools/sweep_scenes.py --tag after --compare before
     .venv/bin/python tools/sweep_scenes.py --tag wider --compare before --config wider.toml
+    .venv/bin/python tools/sweep_scenes.py --tag framed --simulate-config framed.toml   # other scenes
 
 ``--compare`` names the scenes whose hand-off (file by file) or warnings
 differ from the other tag's, and shows both rows where the figures differ. Run it alone on
@@ -63,14 +64,20 @@ def _scan2bim(*args, quiet=True):
     return run.returncode, run.stdout + run.stderr
 
 
-def sweep_one(preset, seed, workdir, tag, config=None):
-    """Simulate (once), run (with the settings file ``config``, if given) and evaluate one scene; its figures
-    as a dict (``error`` where a step failed)."""
+def scenes_folder(workdir, simulate_config=None):
+    """Where the simulated scenes are kept: one folder per simulator settings file (``scenes`` for none)."""
+    return workdir / ("scenes" if not simulate_config else "scenes-" + Path(simulate_config).stem)
+
+
+def sweep_one(preset, seed, workdir, tag, config=None, simulate_config=None):
+    """Simulate (once, with the settings file ``simulate_config``, if given), run (with ``config``, if given)
+    and evaluate one scene; its figures as a dict (``error`` where a step failed)."""
     name = "%s_%d" % (preset, seed)
-    scene = workdir / "scenes" / name
+    scene = scenes_folder(workdir, simulate_config) / name
     result = workdir / tag / name
     if not (scene / "cloud.laz").is_file():
-        code, text = _scan2bim("simulate", "--preset", preset, "--seed", str(seed), "-o", str(scene))
+        extra = ["--config", str(simulate_config)] if simulate_config else []
+        code, text = _scan2bim("simulate", "--preset", preset, "--seed", str(seed), "-o", str(scene), *extra)
         if code:
             return {"scene": name, "error": "simulate failed: " + text.strip()}
     extra = ["--config", str(config)] if config else []
@@ -188,6 +195,8 @@ def main(argv=None):
     parser.add_argument("--compare", metavar="TAG", help="compare with the results of an earlier sweep")
     parser.add_argument("--jobs", type=int, default=2, help="scenes at a time (default 2)")
     parser.add_argument("--config", metavar="FILE", help="settings file for scan2bim run (to compare settings)")
+    parser.add_argument("--simulate-config", metavar="FILE", help="settings file for scan2bim simulate (its "
+                        "[simulate] section: other scenes, such as framed windows, kept apart from the default ones)")
     args = parser.parse_args(argv)
     try:
         scenes = parse_scenes(args.scenes)
@@ -195,10 +204,11 @@ def main(argv=None):
         parser.error(str(exc))
     if args.jobs < 1:
         parser.error("--jobs must be 1 or more")
-    if args.config:
-        code, text = _scan2bim("config", "--check", args.config)
-        if code:
-            parser.error(text.strip().replace("error: ", "", 1))
+    for given in (args.config, args.simulate_config):
+        if given:
+            code, text = _scan2bim("config", "--check", given)
+            if code:
+                parser.error(text.strip().replace("error: ", "", 1))
     workdir = Path(args.workdir)
     earlier = {}
     if args.compare:
@@ -207,9 +217,10 @@ def main(argv=None):
             parser.error("no sweep tagged %r in %s (its summary.json is missing)" % (args.compare, workdir))
         earlier = {r["scene"]: r for r in json.loads(summary.read_text())["scenes"]}
     (workdir / args.tag).mkdir(parents=True, exist_ok=True)
-    (workdir / "scenes").mkdir(parents=True, exist_ok=True)
+    scenes_folder(workdir, args.simulate_config).mkdir(parents=True, exist_ok=True)
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        rows = list(pool.map(lambda s: sweep_one(s[0], s[1], workdir, args.tag, args.config), scenes))
+        rows = list(pool.map(lambda s: sweep_one(s[0], s[1], workdir, args.tag, args.config, args.simulate_config),
+                             scenes))
     changed = 0
     for r in rows:
         print(row_text(r))

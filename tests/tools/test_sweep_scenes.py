@@ -72,3 +72,13 @@ def test_a_settings_file_goes_to_every_run_and_a_bad_one_is_refused_before_anyth
                        "--jobs", "1"]) == 0
     row, = json.loads((tmp_path / "w" / "current" / "summary.json").read_text())["scenes"]
     assert row["windows"]["f1"] == 0.0
+
+
+def test_scenes_simulated_with_other_settings_are_kept_apart_from_the_default_ones(tmp_path):
+    framed = tmp_path / "framed.toml"
+    framed.write_text("[simulate]\nwindow_frame_width = 0.06\n")
+    assert sweep.main(["--scenes", "small:2", "--workdir", str(tmp_path), "--tag", "framed", "--jobs", "1",
+                       "--simulate-config", str(framed)]) == 0
+    manifest = json.loads((tmp_path / "scenes-framed" / "small_2" / "truth" / "manifest.json").read_text())
+    assert manifest["settings"]["simulate"]["window_frame_width"] == 0.06
+    assert not (tmp_path / "scenes").exists()
