@@ -11,6 +11,8 @@ import logging
 import time
 from dataclasses import dataclass
 
+import numpy as np
+
 from .. import __version__
 from ..errors import InsufficientPointsError
 from ..handoff.model import Handoff, Level, Manifest
@@ -82,7 +84,42 @@ class _Stages:
         return result
 
 
-def _storey_walls(points, storey, settings, stages, first_id, sensors=None):
+def _located_sensors(points, levels, cloud, sensors, home, settings):
+    """The sensors, those the files do not give estimated from the points (on the storey each station stands
+    on: the density peak on its ceiling, then the height, :mod:`~scan2bim.openings.locate_sensors`), once for
+    the walls and openings stages: pairing faces then knows where every station stood, as with an E57 file's
+    poses. ``sensors`` itself where all are known or the cloud has no stations."""
+    from ..openings.locate_sensors import fit_located_heights, locate_stations
+
+    if cloud.station is None or (sensors is not None and bool(np.isfinite(sensors).all())):
+        return sensors
+    out = None if sensors is None else np.array(sensors, dtype=np.float64)
+    for k, storey in enumerate(levels):
+        low, high = storey.floor - settings.face_outside, storey.ceiling + settings.face_outside
+        found = locate_stations(points, low, high, station=cloud.station, sensors=sensors, floor=storey.floor,
+                                settings=settings, here=home == k, weights=cloud.counts)
+        fitted, _ = fit_located_heights(found, storey, settings=settings)
+        if out is None:
+            out = np.full_like(fitted, np.nan)
+        mine = np.flatnonzero(home[:len(fitted)] == k)
+        out[mine] = fitted[mine]
+    return out
+
+
+def _on_storey(located, sensors, home, k):
+    """``located`` for the openings of storey ``k``: the sensors estimated for stations of other storeys
+    unknown again, as the openings stage leaves them (their few points here do not place them)."""
+    if located is None or located is sensors:
+        return located
+    out = np.array(located, dtype=np.float64)
+    given = np.zeros(len(out), dtype=bool)
+    if sensors is not None:
+        given[:len(sensors)] = np.isfinite(np.asarray(sensors, dtype=np.float64)[:len(out)]).all(axis=1)
+    out[~given & (np.asarray(home)[:len(out)] != k)] = np.nan
+    return out
+
+
+def _storey_walls(points, storey, settings, stages, first_id, sensors=None, located=None):
     name = storey.name
     z = points[:, 2]
     margin = (1.0 - settings.spacing_share) / 2 * storey.height
@@ -101,8 +138,11 @@ def _storey_walls(points, storey, settings, stages, first_id, sensors=None):
                        clean.interior, clean.columns, sensors=sensors, settings=ws)
     kept = stages.run("drop_furniture", name, len(found), drop_furniture, found, floor=storey.floor,
                       floor_seen=clean.floor_seen, free=clean.ceiling_seen, columns=clean.columns, settings=ws)
-    # only pairing tells furniture from an outer wall's other face by where the stations stood
-    route, own = (trace_regions, {}) if ws.route == "regions" else (pair_faces, {"sensors": sensors})
+    # only pairing tells furniture from an outer wall's other face by where the stations stood; it is told where
+    # the files did not say (``located``): which side of a face a station stood on does not need its sensor
+    # to the centimetre, as tracing the footprint's rays does
+    own = {"sensors": sensors if located is None else located}
+    route, own = (trace_regions, {}) if ws.route == "regions" else (pair_faces, own)
     lines = stages.run(route.__name__, name, len(kept), route, kept, clean.free, clean.interior,
                        columns=clean.columns, ceiling_seen=clean.ceiling_seen, settings=ws, **own)
     lines = stages.run("regularise_walls", name, len(lines), regularise_walls, lines, interior=clean.interior,
@@ -161,8 +201,16 @@ def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
                             settings=settings.get("levels"), source=names, sensors=sensors)
     ws = settings.get("walls")
     walls, views, spacings = [], [], []
+    from ..openings.station_storeys import station_storeys
+    from ..openings.trace_rays import sample_stride
+    # each station's sensor, where the file does not give it, is estimated on the storey it stands on only (a
+    # cloud without stations is taken as one on every storey: its points may come from several scanners)
+    home = None if cloud.station is None else station_storeys(
+        points, levels, station=cloud.station, every=sample_stride(len(points), settings.get("openings")))
+    located = stages.run("locate_sensors", None, len(points), _located_sensors, points, levels, cloud, sensors,
+                         home, settings.get("openings"), count=lambda found: 0 if found is None else len(found))
     for storey in tqdm(levels, desc="walls", unit="storey", disable=not progress, leave=False):
-        found, view, spacing = _storey_walls(points, storey, ws, stages, 1, sensors)
+        found, view, spacing = _storey_walls(points, storey, ws, stages, 1, sensors, located)
         spacings.append(spacing)
         if not found:
             log.warning("%s (floor z=%.2f): no walls found", storey.name, storey.floor)
@@ -177,20 +225,15 @@ def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
     windows, doors = (), ()
     # --- openings (issue 5, scan2bim.openings) plug in here: -------------------------------------
     from ..openings.detect_openings import detect_openings
-    from ..openings.station_storeys import station_storeys
-    from ..openings.trace_rays import sample_stride
     windows, doors, hidden = [], [], []
-    # each station's sensor, where the file does not give it, is estimated on the storey it stands on only (a
-    # cloud without stations is taken as one on every storey: its points may come from several scanners)
-    home = None if cloud.station is None else station_storeys(
-        points, levels, station=cloud.station, every=sample_stride(len(points), settings.get("openings")))
     for k, (storey, spacing) in enumerate(zip(levels, spacings)):
         opening_settings = adapt_opening_settings(settings.get("openings"), spacing)
         if opening_settings != settings.get("openings"):
             log.info("%s: points %.3f m apart: opening cells of %.3f m", storey.name, spacing,
                      opening_settings.cell)
         found = stages.run("detect_openings", storey.name, len(points), detect_openings, points, walls, storey,
-                           station=cloud.station, sensors=sensors, settings=opening_settings,
+                           station=cloud.station, sensors=_on_storey(located, sensors, home, k),
+                           settings=opening_settings,
                            first_ids=(len(windows) + 1, len(doors) + 1), here=None if home is None else home == k,
                            weights=cloud.counts,
                            count=lambda r: len(r.windows) + len(r.doors))

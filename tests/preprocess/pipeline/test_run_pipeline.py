@@ -90,3 +90,34 @@ def test_a_two_storey_cloud_without_stations_has_its_openings_found_on_both_stor
     handoff = run_pipeline([path], settings=load_settings(None), progress=False).handoff
     levels = {o.level for o in handoff.windows}
     assert levels == {lv.name for lv in handoff.manifest.levels} and len(levels) == 2
+
+
+def test_an_exterior_wall_with_framed_windows_is_not_measured_to_the_frames_when_the_file_gives_no_sensors(
+        tmp_path):
+    # a LAS file records each point's station but not where it stood: the walls stage is told where the
+    # openings stage finds the sensors, so the frames' fronts, seen from the same side as the inside face, are
+    # not taken for the walls' outside faces (they were: 0.10-0.15 m against 0.28-0.37 m)
+    from dataclasses import replace
+
+    from scan2bim.io.write_cloud import write_cloud
+    from scan2bim.simulate.settings import SimulateSettings
+    from scan2bim.simulate.simulate_scan import simulate_scan
+
+    depth = 0.07
+    settings = replace(SimulateSettings(), window_frame_width=0.06, window_frame_depth=depth)
+    scan = simulate_scan("small", seed=1, settings=settings)
+    cloud = write_cloud(tmp_path / "framed.las", scan.points, station=scan.station)
+    handoff = run_pipeline([cloud], settings=load_settings(), progress=False).handoff
+    shift = np.asarray(scan.origin[:2]) - np.asarray(handoff.manifest.origin[:2])   # truth to result coordinates
+
+    def off_line(point, wall):
+        a, b = np.asarray(wall.start), np.asarray(wall.end)
+        d = (b - a) / np.linalg.norm(b - a)
+        return abs(float(d[0] * (point[1] - a[1]) - d[1] * (point[0] - a[0])))
+
+    for true in (w for w in scan.truth.walls if w.exterior):
+        mid = (np.asarray(true.start) + np.asarray(true.end)) / 2.0 + shift
+        found = [w for w in handoff.walls if w.exterior and off_line(mid, w) < true.width]
+        assert found, true.id
+        frame_front = (true.width - depth) / 2.0
+        assert all(w.width >= frame_front + 0.04 for w in found), (true.id, true.width, [w.width for w in found])
