@@ -6,7 +6,11 @@
 3. What the openings add to that run (target <= 25 %): the openings stage's
    seconds against the rest of the run (its wall time without them: what the
    openings add to the run time), and, stricter, against the other stages'
-   seconds alone (leaving out start-up, imports and writing).
+   seconds alone (leaving out start-up, imports and writing). Where the file
+   gives no sensor positions, locating them (``locate_sensors``) serves the
+   walls stage too, so a run without openings would still do it; the figures
+   counting it with the openings (it was theirs alone before the walls used
+   it) are printed too. It runs beside the walls stage, so those overstate.
 
 The large preset runs ``--repeat`` times (default 3), and (1) and (3) are
 the medians: on a shared machine one run may be twice as slow as the next.
@@ -27,6 +31,8 @@ import time
 from pathlib import Path
 
 HELP = "measure the speed and memory of `scan2bim run` on the large preset and a 100 M point LAS file"
+#: The openings stage (3), and the stage that locates the sensors it traces from (shared with the walls)
+OPENINGS_STAGE, SENSORS_STAGE = "detect_openings", "locate_sensors"
 
 #: The tiled file's generating software: a file tiled otherwise (stations shared by the copies) is tiled anew.
 TILED_BY = "scan2bim benchmark tiles 2"
@@ -185,22 +191,27 @@ def run(args):
         seconds, peak, out = _timed_run(cloud, work / "large_out")
         print(out.rstrip())
         stages = stage_seconds(out)
-        openings = stages.get("detect_openings", 0.0)
-        runs.append((seconds, peak, openings, sum(stages.values()) - openings))
+        openings, located = stages.get(OPENINGS_STAGE, 0.0), stages.get(SENSORS_STAGE, 0.0)
+        runs.append((seconds, peak, openings, sum(stages.values()) - openings, located))
         if args.repeat > 1:
-            print("run %d of %d: %.1f s, openings %.2f s against %.2f s for the other stages" % (
-                k + 1, args.repeat, seconds, openings, runs[-1][3]), flush=True)
+            print("run %d of %d: %.1f s, openings %.2f s against %.2f s for the other stages (locating the sensors "
+                  "%.2f s of them)" % (k + 1, args.repeat, seconds, openings, runs[-1][3], located), flush=True)
     seconds, peak = statistics.median(r[0] for r in runs), max(r[1] for r in runs)
     of = " (median of %d runs)" % len(runs) if len(runs) > 1 else ""
     print("(1) large preset: %d points in %.1f s = %.2f s per million points%s (target < 1.0)"
           % (n, seconds, seconds / n * 1e6, of))
     print("(2) peak memory %.0f MB = %.0f bytes per input point (target < 200)" % (peak / 2**20, peak / n))
-    of_run, of_stages = openings_shares(runs)
+    of_run, of_stages = openings_shares([r[:4] for r in runs])
     if of_run:
         print("(3) openings add %.0f %% to the run time%s (the run's wall time without them); runs: %s "
               "(target <= 25 %%)" % (statistics.median(of_run), of, ", ".join("%.0f %%" % x for x in of_run)))
         print("    and %.0f %% to the other stages' time alone%s (start-up, imports and writing left out); runs: %s"
               % (statistics.median(of_stages), of, ", ".join("%.0f %%" % x for x in of_stages)))
+        with_run, with_stages = openings_shares([(r[0], r[1], r[2] + r[4], r[3] - r[4]) for r in runs])
+        if any(r[4] for r in runs) and with_run:
+            print("    counting the sensors' location with them (the walls stage uses it too, and it runs beside "
+                  "the walls stage): %.0f %% and %.0f %%" % (statistics.median(with_run),
+                                                              statistics.median(with_stages)))
     if args.skip_tiled:
         return 0
     tiled = work / "tiled.las"

@@ -9,6 +9,7 @@ needs of each storey, and each stage's time and point counts.
 import datetime
 import logging
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -139,9 +140,9 @@ def _storey_walls(points, storey, settings, stages, first_id, sensors=None, loca
     kept = stages.run("drop_furniture", name, len(found), drop_furniture, found, floor=storey.floor,
                       floor_seen=clean.floor_seen, free=clean.ceiling_seen, columns=clean.columns, settings=ws)
     # only pairing tells furniture from an outer wall's other face by where the stations stood; it is told where
-    # the files did not say (``located``): which side of a face a station stood on does not need its sensor
-    # to the centimetre, as tracing the footprint's rays does
-    own = {"sensors": sensors if located is None else located}
+    # the files did not say (``located``, a callable: they may still be being located): which side of a face a
+    # station stood on does not need its sensor to the centimetre, as tracing the footprint's rays does
+    own = {"sensors": sensors if located is None else located()}
     route, own = (trace_regions, {}) if ws.route == "regions" else (pair_faces, own)
     lines = stages.run(route.__name__, name, len(kept), route, kept, clean.free, clean.interior,
                        columns=clean.columns, ceiling_seen=clean.ceiling_seen, settings=ws, **own)
@@ -207,15 +208,19 @@ def run_pipeline(paths, *, settings, levels=None, progress=True, command=None):
     # cloud without stations is taken as one on every storey: its points may come from several scanners)
     home = None if cloud.station is None else station_storeys(
         points, levels, station=cloud.station, every=sample_stride(len(points), settings.get("openings")))
-    located = stages.run("locate_sensors", None, len(points), _located_sensors, points, levels, cloud, sensors,
-                         home, settings.get("openings"), count=lambda found: 0 if found is None else len(found))
-    for storey in tqdm(levels, desc="walls", unit="storey", disable=not progress, leave=False):
-        found, view, spacing = _storey_walls(points, storey, ws, stages, 1, sensors, located)
-        spacings.append(spacing)
-        if not found:
-            log.warning("%s (floor z=%.2f): no walls found", storey.name, storey.floor)
-        walls.extend(found)
-        views.append(view)
+    # located in a thread of its own while the walls' columns and faces are found: pairing the faces waits for it
+    with ThreadPoolExecutor(max_workers=1) as ahead:
+        pending = ahead.submit(stages.run, "locate_sensors", None, len(points), _located_sensors, points, levels,
+                               cloud, sensors, home, settings.get("openings"),
+                               count=lambda found: 0 if found is None else len(found))
+        for storey in tqdm(levels, desc="walls", unit="storey", disable=not progress, leave=False):
+            found, view, spacing = _storey_walls(points, storey, ws, stages, 1, sensors, pending.result)
+            spacings.append(spacing)
+            if not found:
+                log.warning("%s (floor z=%.2f): no walls found", storey.name, storey.floor)
+            walls.extend(found)
+            views.append(view)
+        located = pending.result()
     if len(walls) < ws.min_walls:
         raise InsufficientPointsError(
             "%s: found %d wall%s, a building needs at least %d: the scan shows no enclosed space (a single wall, "
