@@ -117,8 +117,9 @@ def test_wall_points_lie_on_the_true_wall_faces(name):
     assert np.mean(np.abs(dist - half[nearest]) < 0.02) > 0.98
 
 
-def test_window_glass_returns_no_points():
-    scan = coarse_scan("office", settings=dataclasses.replace(COARSE, outlier_share=0.0))
+def _around_windows(scan):
+    """Per true window: the window, half its host's thickness, and every point's position along the host from
+    the window's centre, across it from its centre-line and above the window's floor."""
     local = scan.points - np.asarray(scan.origin)
     floors = {lv.name: lv.elevation for lv in scan.truth.manifest.levels}
     walls = {w.id: w for w in scan.truth.walls}
@@ -126,32 +127,29 @@ def test_window_glass_returns_no_points():
         w = walls[win.host_wall_id]
         u = (np.asarray(w.end) - np.asarray(w.start)) / w.length
         rel = local[:, :2] - np.asarray(win.position)
-        along, across = rel @ u, rel @ np.array([-u[1], u[0]])
-        z = local[:, 2] - floors[win.level]
-        inside = (np.abs(along) < win.width / 2 - 0.03) & (z > win.sill + 0.03) & (z < win.sill + win.height - 0.03)
-        assert not np.any(inside & (np.abs(across) < w.width / 2 - 0.01)), win.id
+        yield win, w.width / 2, rel @ u, rel @ np.array([-u[1], u[0]]), local[:, 2] - floors[win.level]
+
+
+def _pane(win, along, z, inset):
+    """Whether each point lies within ``win``'s opening, ``inset`` in from its edges."""
+    return (np.abs(along) < win.width / 2 - inset) & (z > win.sill + inset) & (z < win.sill + win.height - inset)
+
+
+def test_window_glass_returns_no_points():
+    scan = coarse_scan("office", settings=dataclasses.replace(COARSE, outlier_share=0.0))
+    for win, half, along, across, z in _around_windows(scan):
+        assert not np.any(_pane(win, along, z, 0.03) & (np.abs(across) < half - 0.01)), win.id
 
 
 def test_window_frames_when_asked_stand_in_the_middle_of_the_wall_around_glass_that_returns_nothing():
     frame = 0.06
     scan = coarse_scan("office", settings=dataclasses.replace(COARSE, outlier_share=0.0, window_frame_width=frame))
-    local = scan.points - np.asarray(scan.origin)
-    floors = {lv.name: lv.elevation for lv in scan.truth.manifest.levels}
-    walls = {w.id: w for w in scan.truth.walls}
     on_frames = 0
-    for win in scan.truth.windows:
-        w = walls[win.host_wall_id]
-        u = (np.asarray(w.end) - np.asarray(w.start)) / w.length
-        rel = local[:, :2] - np.asarray(win.position)
-        along, across = rel @ u, rel @ np.array([-u[1], u[0]])
-        z = local[:, 2] - floors[win.level]
-        within = (np.abs(along) < win.width / 2 - 0.02) & (z > win.sill + 0.02) & (z < win.sill + win.height - 0.02)
-        glass = (np.abs(along) < win.width / 2 - frame - 0.03) & (z > win.sill + frame + 0.03) & \
-            (z < win.sill + win.height - frame - 0.03)
-        assert not np.any(glass & (np.abs(across) < w.width / 2 - 0.01)), win.id
+    for win, half, along, across, z in _around_windows(scan):
+        assert not np.any(_pane(win, along, z, frame + 0.03) & (np.abs(across) < half - 0.01)), win.id
         # what lies in the opening, inside the wall's thickness (clear of the reveals), is the frame: 7 cm deep
         # about the centre-line
-        held = within & ~glass & (np.abs(across) < w.width / 2 - 0.01)
+        held = _pane(win, along, z, 0.02) & ~_pane(win, along, z, frame + 0.03) & (np.abs(across) < half - 0.01)
         assert not held.any() or np.mean(np.abs(across[held]) <= 0.035 + 0.015) > 0.99, win.id
         on_frames += int(held.sum())
     assert on_frames > 500
