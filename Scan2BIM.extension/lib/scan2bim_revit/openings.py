@@ -142,8 +142,9 @@ def create_opening(doc, item, base, kind, host, level, report, origin):
         _flips, refused = apply_swing(instance, item["swing"])
         notes.append(describe_swing(item["swing"]))
         notes.extend(refused)
-    if item.get("unseen_edges"):
-        notes.append(opening_note(item))
+    unseen = opening_note(item)
+    if unseen:
+        notes.append(unseen)
     return instance, notes
 
 

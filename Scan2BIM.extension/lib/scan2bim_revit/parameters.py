@@ -28,6 +28,17 @@ def set_double(element, bip, value):
         raise ParameterError("Revit refused {} = {} on element {}".format(bip, value, element.Id))
 
 
+def get_string(element, bip):
+    """A String parameter's value (``""`` when it has none)."""
+    return _parameter(element, bip).AsString() or ""
+
+
+def set_string(element, bip, value):
+    """Set a String parameter; raise if Revit refuses."""
+    if not _parameter(element, bip).Set(value):
+        raise ParameterError("Revit refused {} = {!r} on element {}".format(bip, value, element.Id))
+
+
 def set_integer(element, bip, value):
     """Set an Integer (or enum) parameter; raise if Revit refuses."""
     if not _parameter(element, bip).Set(int(value)):

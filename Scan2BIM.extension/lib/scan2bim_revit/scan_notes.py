@@ -8,9 +8,7 @@ them ("Comments begins with Scan2BIM:"). A note the import wrote begins with
 ``PREFIX``; importing again rewrites or clears it. A comment someone wrote in
 Revit is never overwritten: the import keeps it and says so in its report.
 """
-from Autodesk.Revit import DB
-
-from scan2bim_revit.errors import ParameterError
+from scan2bim_revit.parameters import BIP, get_string, set_string
 
 PREFIX = "Scan2BIM: "
 WRITTEN, CLEARED, KEPT = "written", "cleared", "kept"
@@ -46,17 +44,13 @@ def write_note(element, note):
     a comment written in Revit (not beginning with ``PREFIX``) stands where the
     note would go, and ``""`` when nothing had to change.
     """
-    parameter = element.get_Parameter(DB.BuiltInParameter.ALL_MODEL_INSTANCE_COMMENTS)
-    if parameter is None:
-        raise ParameterError("element {} has no Comments parameter".format(element.Id))
-    current = parameter.AsString() or ""
+    current = get_string(element, BIP.ALL_MODEL_INSTANCE_COMMENTS)
     wanted = PREFIX + note if note else ""
     if current == wanted:
         return ""
     if current and not current.startswith(PREFIX):
         return KEPT if note else ""
-    if not parameter.Set(wanted):
-        raise ParameterError("Revit refused Comments = {!r} on element {}".format(wanted, element.Id))
+    set_string(element, BIP.ALL_MODEL_INSTANCE_COMMENTS, wanted)
     return WRITTEN if note else CLEARED
 
 
