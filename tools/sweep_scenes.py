@@ -27,6 +27,8 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from scan2bim.atomic import write_text_atomic
+
 #: The scenes the README's totals are measured on.
 README_SCENES = "office:1-9,apartment:1-9,cluttered:1-9,twostorey:1-8,nonmanhattan:1-14"
 #: The hand-off files compared between two sweeps, byte for byte.
@@ -142,15 +144,20 @@ def _f1(x):
     return "-" if x is None else "%.3f" % x
 
 
-def row_text(r):
-    """One scene's figures on one line."""
+def figures_text(r):
+    """One scene's figures on one line, without its name."""
     if "error" in r:
-        return "%-16s %s" % (r["scene"], r["error"].splitlines()[-1] if r["error"] else "failed")
+        return r["error"].splitlines()[-1] if r["error"] else "failed"
     d, w = r["doors"], r["windows"]
-    return ("%-16s walls %.3f  ends %s  rooms %s/%s  doors F1 %s w %s h %s  windows F1 %s w %s h %s sill %s"
-            % (r["scene"], r["completeness"], _f1(r["endpoint_f1"]), r["rooms_found"], r["rooms"], _f1(d["f1"]),
+    return ("walls %.3f  ends %s  rooms %s/%s  doors F1 %s w %s h %s  windows F1 %s w %s h %s sill %s"
+            % (r["completeness"], _f1(r["endpoint_f1"]), r["rooms_found"], r["rooms"], _f1(d["f1"]),
                _cm(d["width_mae"]), _cm(d["height_mae"]), _f1(w["f1"]), _cm(w["width_mae"]), _cm(w["height_mae"]),
                _cm(w["sill_mae"])))
+
+
+def row_text(r):
+    """One scene's name and figures on one line."""
+    return "%-16s %s" % (r["scene"], figures_text(r))
 
 
 def totals_text(t):
@@ -232,17 +239,14 @@ def main(argv=None):
             if files:
                 changed += 1
                 print("    hand-off differs from %s: %s" % (args.compare, ", ".join(files)))
-            if before is not None and row_text(before) != row_text(r):
-                print("    %s: %s" % (args.compare, row_text(before)[17:]))
+            if before is not None and figures_text(before) != figures_text(r):
+                print("    %s: %s" % (args.compare, figures_text(before)))
     t = totals(rows)
     print()
     print("\n".join(totals_text(t)))
     if args.compare:
         print("hand-offs differing from %s: %d of %d scenes" % (args.compare, changed, len(rows)))
-    out = workdir / args.tag / "summary.json"
-    tmp = out.with_suffix(".json.partial")
-    tmp.write_text(json.dumps({"scenes": rows, "totals": t}, indent=1))
-    tmp.replace(out)
+    write_text_atomic(workdir / args.tag / "summary.json", json.dumps({"scenes": rows, "totals": t}, indent=1))
     return 1 if t["failed"] else 0
 
 

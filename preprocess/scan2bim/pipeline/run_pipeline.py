@@ -142,8 +142,10 @@ def _storey_walls(points, storey, settings, stages, first_id, sensors=None, loca
     # only pairing tells furniture from an outer wall's other face by where the stations stood; it is told where
     # the files did not say (``located``, a callable: they may still be being located): which side of a face a
     # station stood on does not need its sensor to the centimetre, as tracing the footprint's rays does
-    own = {"sensors": sensors if located is None else located()}
-    route, own = (trace_regions, {}) if ws.route == "regions" else (pair_faces, own)
+    if ws.route == "regions":
+        route, own = trace_regions, {}
+    else:
+        route, own = pair_faces, {"sensors": sensors if located is None else located()}
     lines = stages.run(route.__name__, name, len(kept), route, kept, clean.free, clean.interior,
                        columns=clean.columns, ceiling_seen=clean.ceiling_seen, settings=ws, **own)
     lines = stages.run("regularise_walls", name, len(lines), regularise_walls, lines, interior=clean.interior,
